@@ -1,0 +1,64 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Mesh_sequence_compression: header-only CGAL-style package.
+cmake_minimum_required(VERSION 3.14)
+project(Mesh_sequence_compression VERSION 0.1.0 LANGUAGES CXX)
+
+option(MSC_BUILD_EXAMPLES   "Build the examples and the mesh_sequence_codec tool" ON)
+option(MSC_BUILD_TESTS      "Build the test suite (CTest)" ON)
+option(MSC_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+set(MSC_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder of real animated meshes used by optional tests and benchmarks (overridden at run time by MESH_SEQUENCE_DATA_DIR)")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# CTest before CGAL, as CGAL's macros look at BUILD_TESTING.
+include(CTest)
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+include(CGAL_Eigen3_support)
+find_package(Spectra 1.0 CONFIG REQUIRED)
+
+add_library(Mesh_sequence_compression INTERFACE)
+add_library(CGAL::Mesh_sequence_compression ALIAS Mesh_sequence_compression)
+target_include_directories(Mesh_sequence_compression INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(Mesh_sequence_compression INTERFACE
+  CGAL::CGAL CGAL::Eigen3_support Spectra::Spectra)
+target_compile_features(Mesh_sequence_compression INTERFACE cxx_std_17)
+# Bit-exact codec: the encoder's prediction and the decoder's must agree to the last bit,
+# whatever the optimisation level, so no fused multiply-add contraction.
+target_compile_options(Mesh_sequence_compression INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
+
+# ---------------------------------------------------------------- install
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(MSC_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Mesh_sequence_compression")
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS Mesh_sequence_compression EXPORT Mesh_sequence_compression_targets)
+install(EXPORT Mesh_sequence_compression_targets NAMESPACE CGAL::
+        FILE Mesh_sequence_compressionTargets.cmake DESTINATION ${MSC_CMAKE_DIR})
+configure_package_config_file(cmake/Mesh_sequence_compressionConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/Mesh_sequence_compressionConfig.cmake"
+  INSTALL_DESTINATION ${MSC_CMAKE_DIR})
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/Mesh_sequence_compressionConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES "${PROJECT_BINARY_DIR}/Mesh_sequence_compressionConfig.cmake"
+              "${PROJECT_BINARY_DIR}/Mesh_sequence_compressionConfigVersion.cmake"
+        DESTINATION ${MSC_CMAKE_DIR})
+
+# ---------------------------------------------------------------- sub-projects
+if(MSC_BUILD_EXAMPLES)
+  add_subdirectory(examples/Mesh_sequence_compression)
+endif()
+if(MSC_BUILD_TESTS AND BUILD_TESTING)
+  add_subdirectory(test/Mesh_sequence_compression)
+  add_subdirectory(doc/Mesh_sequence_compression)
+endif()
+if(MSC_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark/Mesh_sequence_compression)
+endif()

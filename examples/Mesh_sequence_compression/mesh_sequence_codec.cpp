@@ -1,0 +1,46 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// mesh_sequence_codec: the package's functions from the shell, one sub-command each.
+//   mesh_sequence_codec <command> --help   for a command's options.
+
+#include "mesh_sequence_codec/compare.h"
+#include "mesh_sequence_codec/stats.h"
+
+#include <cstring>
+#include <iostream>
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(int, char**);
+  const char* summary;
+};
+
+const Command commands[] = {
+  {"stats", &mesh_sequence_codec::run_stats, "statistics of a sequence"},
+  {"compare", &mesh_sequence_codec::run_compare, "KG error, RMSE and max error of a sequence against another"},
+};
+
+int usage(std::ostream& os)
+{
+  os << "usage: mesh_sequence_codec <command> [options]   (mesh_sequence_codec <command> --help)\ncommands:\n";
+  for(const Command& c : commands) os << "  " << c.name << "\t" << c.summary << "\n";
+  return 2;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if(argc < 2) return usage(std::cerr);
+  if(std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    usage(std::cout);
+    return 0;
+  }
+  for(const Command& c : commands)
+    if(std::strcmp(argv[1], c.name) == 0) return c.run(argc - 1, argv + 1);
+  std::cerr << "mesh_sequence_codec: unknown command '" << argv[1] << "'\n";
+  return usage(std::cerr);
+}

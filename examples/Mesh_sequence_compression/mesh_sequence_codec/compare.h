@@ -1,0 +1,55 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// mesh_sequence_codec compare --mesh REF --frames A.pc2 [...] --against B.pc2 [...] [--json]
+// Errors of sequence B against sequence A (the original).
+
+#ifndef MESH_SEQUENCE_CODEC_COMPARE_H
+#define MESH_SEQUENCE_CODEC_COMPARE_H
+
+#include "common.h"
+
+#include <CGAL/Mesh_sequence_compression/metrics.h>
+
+namespace mesh_sequence_codec {
+
+inline int run_compare(int argc, char** argv)
+{
+  CLI::App app("Errors of a decoded sequence against the original", "mesh_sequence_codec compare");
+  std::string mesh;
+  std::vector<std::string> frames, against;
+  bool as_json = false;
+  app.add_option("--mesh", mesh, "reference mesh (OBJ/OFF/PLY)")->required();
+  app.add_option("--frames", frames, "the original frames: PC2 caches or mesh files")->required();
+  app.add_option("--against", against, "the frames to measure: PC2 caches or mesh files")->required();
+  app.add_flag("--json", as_json, "print one JSON object");
+  return guarded(app, argc, argv, [&]() {
+    const MSC::Mesh_sequence a = load_sequence(mesh, frames);
+    const MSC::Mesh_sequence b = load_sequence(mesh, against);
+    const double diagonal = MSC::bounding_box_diagonal(a, 0);
+    const double rmse = MSC::rmse(a, b);
+    json out;
+    out["kg"] = MSC::kg_error(a, b);
+    out["rmse"] = rmse;
+    out["rmse_relative"] = rmse / diagonal;
+    out["max_error"] = MSC::max_vertex_error(a, b);
+    out["vertices"] = a.number_of_vertices();
+    out["frames"] = a.number_of_frames();
+    out["rmse_per_frame"] = MSC::rmse_per_frame(a, b);
+    if(as_json) {
+      std::cout << out.dump() << std::endl;
+    } else {
+      std::cout << "KG error:            " << out["kg"].get<double>() << " %\n"
+                << "RMSE:                " << rmse << "\n"
+                << "RMSE / bbox diagonal: " << out["rmse_relative"].get<double>() << "\n"
+                << "max vertex error:    " << out["max_error"].get<double>() << "\n"
+                << "vertices:            " << a.number_of_vertices() << "\n"
+                << "frames:              " << a.number_of_frames() << std::endl;
+    }
+    return 0;
+  });
+}
+
+} // namespace mesh_sequence_codec
+
+#endif // MESH_SEQUENCE_CODEC_COMPARE_H

@@ -1,0 +1,334 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Point Cache 2 (PC2) files, the vertex-animation caches of Maya, 3ds Max and Blender:
+//   char[12] "POINTCACHE2\0"; int32 version = 1; int32 numPoints; float32 startFrame;
+//   float32 sampleRate; int32 numSamples; then numSamples * numPoints * (float32 x, y, z),
+// all little-endian. Bytes are assembled one by one, so the code does not depend on the
+// byte order of the machine (it requires IEEE-754 `float`, checked at compile time).
+
+#ifndef CGAL_MESH_SEQUENCE_COMPRESSION_IO_PC2_H
+#define CGAL_MESH_SEQUENCE_COMPRESSION_IO_PC2_H
+
+#include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
+#include <CGAL/Mesh_sequence_compression/exceptions.h>
+#include <CGAL/Mesh_sequence_compression/internal/atomic_file.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_sequence_compression {
+namespace IO {
+
+/// \ingroup PkgMeshSequenceCompressionRef
+/// The header of a PC2 point cache, as stored in the file.
+struct PC2_header
+{
+  /// format version; always 1 in a file accepted by `read_PC2_header()`.
+  std::int32_t version = 1;
+  /// number of points (vertices) of every sample.
+  std::int32_t number_of_points = 0;
+  /// time of the first sample, in frames.
+  float start_frame = 0.f;
+  /// time between two samples, in frames.
+  float sample_rate = 1.f;
+  /// number of samples (frames) in the file.
+  std::int32_t number_of_samples = 0;
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+static_assert(std::numeric_limits<float>::is_iec559 && sizeof(float) == 4,
+              "PC2 I/O needs IEEE-754 single precision float");
+
+constexpr std::size_t PC2_header_size = 32;
+constexpr char PC2_magic[12] = {'P', 'O', 'I', 'N', 'T', 'C', 'A', 'C', 'H', 'E', '2', '\0'};
+
+inline std::uint32_t load_u32_le(const unsigned char* b)
+{
+  return std::uint32_t(b[0]) | (std::uint32_t(b[1]) << 8) | (std::uint32_t(b[2]) << 16)
+       | (std::uint32_t(b[3]) << 24);
+}
+inline std::int32_t load_i32_le(const unsigned char* b)
+{
+  const std::uint32_t u = load_u32_le(b);
+  std::int32_t i;
+  std::memcpy(&i, &u, 4);
+  return i;
+}
+inline float load_f32_le(const unsigned char* b)
+{
+  const std::uint32_t u = load_u32_le(b);
+  float f;
+  std::memcpy(&f, &u, 4);
+  return f;
+}
+inline void store_u32_le(std::uint32_t u, unsigned char* b)
+{
+  b[0] = static_cast<unsigned char>(u & 0xFFu);
+  b[1] = static_cast<unsigned char>((u >> 8) & 0xFFu);
+  b[2] = static_cast<unsigned char>((u >> 16) & 0xFFu);
+  b[3] = static_cast<unsigned char>((u >> 24) & 0xFFu);
+}
+inline void store_i32_le(std::int32_t i, unsigned char* b)
+{
+  std::uint32_t u;
+  std::memcpy(&u, &i, 4);
+  store_u32_le(u, b);
+}
+inline void store_f32_le(float f, unsigned char* b)
+{
+  std::uint32_t u;
+  std::memcpy(&u, &f, 4);
+  store_u32_le(u, b);
+}
+
+inline std::string float_to_string(double x)
+{
+  std::ostringstream os;
+  os.imbue(std::locale::classic());
+  os.precision(9);
+  os << x;
+  return os.str();
+}
+
+// Opens `filename`, reads and checks its header against the file length. Everything is
+// checked before any allocation that depends on the header: the counts must describe
+// exactly the bytes of the file, so absurd counts fail here, whatever their product.
+inline PC2_header open_PC2(const std::string& filename, std::ifstream& is)
+{
+  std::error_code ec;
+  const std::filesystem::path path(filename);
+  if(!std::filesystem::exists(path, ec))
+    throw IO_error(filename + ": no such file");
+  if(std::filesystem::is_directory(path, ec))
+    throw IO_error(filename + ": is a folder, not a PC2 file");
+  is.open(path, std::ios::binary);
+  if(!is)
+    throw IO_error(filename + ": cannot open the file for reading");
+  const std::uintmax_t file_size = std::filesystem::file_size(path, ec);
+  if(ec)
+    throw IO_error(filename + ": cannot get the file size (" + ec.message() + ")");
+
+  if(file_size < PC2_header_size)
+    throw IO_error(filename + ": too short for a PC2 header (" + std::to_string(file_size)
+                   + " bytes, the header alone takes 32)");
+  unsigned char h[PC2_header_size];
+  if(!is.read(reinterpret_cast<char*>(h), PC2_header_size))
+    throw IO_error(filename + ": read error in the PC2 header");
+  if(std::memcmp(h, PC2_magic, 12) != 0)
+    throw IO_error(filename + ": not a PC2 point cache (wrong magic, expected \"POINTCACHE2\\0\")");
+
+  PC2_header header;
+  header.version = load_i32_le(h + 12);
+  header.number_of_points = load_i32_le(h + 16);
+  header.start_frame = load_f32_le(h + 20);
+  header.sample_rate = load_f32_le(h + 24);
+  header.number_of_samples = load_i32_le(h + 28);
+
+  if(header.version != 1)
+    throw IO_error(filename + ": unsupported PC2 version " + std::to_string(header.version)
+                   + " (only version 1 exists)");
+  if(header.number_of_points <= 0)
+    throw IO_error(filename + ": invalid number of points " + std::to_string(header.number_of_points)
+                   + " in the PC2 header");
+  if(header.number_of_samples < 0)
+    throw IO_error(filename + ": invalid negative number of samples "
+                   + std::to_string(header.number_of_samples) + " in the PC2 header");
+
+  // Sizes in 64 bits: frame_bytes < 12 * 2^31 fits; the product with the sample count may
+  // not, so compare by division.
+  const std::uintmax_t frame_bytes = 12u * std::uintmax_t(header.number_of_points);
+  const std::uintmax_t data_bytes = file_size - PC2_header_size;
+  const std::uintmax_t samples = std::uintmax_t(header.number_of_samples);
+  const std::uintmax_t whole_frames = data_bytes / frame_bytes;
+  const std::string announced = std::to_string(header.number_of_samples) + " samples of "
+                                + std::to_string(header.number_of_points) + " points";
+  if(samples > whole_frames) {
+    const bool overflow = samples > std::numeric_limits<std::uintmax_t>::max() / frame_bytes;
+    throw IO_error(filename + ": truncated PC2 file or corrupt header: the header announces " + announced
+                   + " (" + (overflow ? std::string("more than 2^64") : std::to_string(samples * frame_bytes))
+                   + " bytes of data) but the file holds only " + std::to_string(data_bytes)
+                   + " bytes after the header");
+  }
+  if(samples * frame_bytes != data_bytes)
+    throw IO_error(filename + ": " + std::to_string(data_bytes - samples * frame_bytes)
+                   + " trailing bytes after the " + announced + " announced by the PC2 header");
+  return header;
+}
+
+// Reads all the samples of an opened, checked PC2 file as doubles (exact conversion),
+// checking that each coordinate is finite.
+inline void read_PC2_samples(const std::string& filename, std::ifstream& is, const PC2_header& header,
+                             std::vector<double>& out)
+{
+  const std::size_t V = static_cast<std::size_t>(header.number_of_points);
+  const std::size_t S = static_cast<std::size_t>(header.number_of_samples);
+  std::vector<unsigned char> bytes(12 * V);
+  out.resize(3 * V * S); // safe: open_PC2 checked that the file holds exactly these bytes
+  for(std::size_t f = 0; f < S; ++f) {
+    if(!is.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size())))
+      throw IO_error(filename + ": read error in sample " + std::to_string(f)
+                     + " (was the file modified while reading?)");
+    double* dst = out.data() + 3 * V * f;
+    for(std::size_t i = 0; i < 3 * V; ++i) {
+      const float x = load_f32_le(bytes.data() + 4 * i);
+      if(!std::isfinite(x))
+        throw Invalid_input_error(filename + ": frame " + std::to_string(f) + ", vertex "
+                                  + std::to_string(i / 3) + " has a non-finite coordinate ("
+                                  + (std::isnan(x) ? "NaN" : "infinite") + ")");
+      dst[i] = double(x);
+    }
+  }
+}
+
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgMeshSequenceCompressionRef
+///
+/// reads the header of the PC2 file `filename` and checks it against the file: magic,
+/// version 1, a positive number of points, and sample and point counts that account for
+/// exactly the bytes of the file.
+///
+/// \throws IO_error naming the file and the problem if the file cannot be read, is not a
+/// PC2 file, or is truncated or followed by trailing bytes.
+inline PC2_header read_PC2_header(const std::string& filename)
+{
+  std::ifstream is;
+  return internal::open_PC2(filename, is);
+}
+
+/// \ingroup PkgMeshSequenceCompressionRef
+///
+/// reads the PC2 file `filename` and appends its samples to `seq` as frames, in file order.
+/// The float32 values are converted exactly to `double`.
+///
+/// The file must hold at least one sample of exactly `seq.number_of_vertices()` points;
+/// the point order of the file is the vertex order of `seq`. `start_frame` and
+/// `sample_rate` are returned, not interpreted.
+///
+/// On an exception `seq` is left unchanged.
+/// \returns the header of the file.
+/// \throws IO_error if the file cannot be read or is not a well-formed PC2 file
+/// (see `read_PC2_header()`).
+/// \throws Invalid_input_error if its point count differs from the vertex count of `seq`,
+/// if it holds no sample, or if a coordinate is NaN or infinite (the message names the frame
+/// and the vertex).
+inline PC2_header read_PC2(const std::string& filename, Mesh_sequence& seq)
+{
+  std::ifstream is;
+  const PC2_header header = internal::open_PC2(filename, is);
+  if(std::size_t(header.number_of_points) != seq.number_of_vertices())
+    throw Invalid_input_error(filename + ": the PC2 file has " + std::to_string(header.number_of_points)
+                              + " points per sample but the mesh has "
+                              + std::to_string(seq.number_of_vertices()) + " vertices");
+  if(header.number_of_samples == 0)
+    throw Invalid_input_error(filename + ": the PC2 file contains zero frames");
+  std::vector<double> xyz;
+  internal::read_PC2_samples(filename, is, header, xyz);
+
+  const std::size_t V = seq.number_of_vertices();
+  seq.reserve_frames(seq.number_of_frames() + std::size_t(header.number_of_samples));
+  for(std::size_t f = 0; f < std::size_t(header.number_of_samples); ++f)
+    seq.append_frame(xyz.data() + 3 * V * f);
+  return header;
+}
+
+/// \ingroup PkgMeshSequenceCompressionRef
+///
+/// reads the PC2 files `filenames` in the given order and appends their samples to `seq`,
+/// concatenated, as for a sequence split in parts (the order of `filenames` is used as is:
+/// `start_frame` is not checked). Every file is read and checked by `read_PC2()` before
+/// `seq` is modified, so on an exception `seq` is left unchanged.
+/// \returns the headers of the files, in the same order.
+/// \throws IO_error, Invalid_input_error as `read_PC2()`; Invalid_input_error if `filenames` is empty.
+inline std::vector<PC2_header> read_PC2(const std::vector<std::string>& filenames, Mesh_sequence& seq)
+{
+  if(filenames.empty())
+    throw Invalid_input_error("read_PC2: no PC2 file given");
+  Mesh_sequence parts(seq.number_of_vertices(), {}); // the frames only, connectivity not needed
+  std::vector<PC2_header> headers;
+  for(const std::string& f : filenames)
+    headers.push_back(read_PC2(f, parts));
+  seq.reserve_frames(seq.number_of_frames() + parts.number_of_frames());
+  for(std::size_t f = 0; f < parts.number_of_frames(); ++f)
+    seq.append_frame(parts.frame(f));
+  return headers;
+}
+
+/// \ingroup PkgMeshSequenceCompressionRef
+///
+/// writes all the frames of `seq` to the PC2 file `filename`, atomically (a temporary file
+/// in the same folder is renamed over `filename` once complete; on an error the previous file
+/// is left untouched).
+///
+/// PC2 stores float32: each `double` coordinate is rounded to the nearest `float` (ties to
+/// even), so a sequence read from a PC2 file is written back bit-exactly, while other
+/// values lose precision (relative error at most 2^-24).
+///
+/// \param filename the file to write
+/// \param seq the sequence; it needs at least one vertex and one frame
+/// \param start_frame the `startFrame` field of the header
+/// \param sample_rate the `sampleRate` field of the header
+/// \throws Invalid_input_error if `seq` has no vertex or no frame, more than 2^31-1 vertices
+/// or frames, a coordinate outside the float32 range (the message names frame and vertex), or
+/// if `start_frame` or `sample_rate` is not finite.
+/// \throws IO_error if the file cannot be written.
+inline void write_PC2(const std::string& filename, const Mesh_sequence& seq,
+                      float start_frame = 0.f, float sample_rate = 1.f)
+{
+  const std::size_t V = seq.number_of_vertices();
+  const std::size_t F = seq.number_of_frames();
+  const std::size_t int32_max = std::size_t(std::numeric_limits<std::int32_t>::max());
+  if(V == 0 || F == 0)
+    throw Invalid_input_error(filename + ": cannot write a PC2 file of " + std::to_string(V) + " vertices and "
+                              + std::to_string(F) + " frames (at least one of each is needed)");
+  if(V > int32_max || F > int32_max)
+    throw Invalid_input_error(filename + ": too many vertices or frames for a PC2 file (int32 counts)");
+  if(!std::isfinite(start_frame) || !std::isfinite(sample_rate))
+    throw Invalid_input_error(filename + ": the PC2 start frame and sample rate must be finite");
+
+  Mesh_sequence_compression::internal::write_file_atomically(filename, [&](std::ostream& os) {
+    unsigned char h[internal::PC2_header_size];
+    std::memcpy(h, internal::PC2_magic, 12);
+    internal::store_i32_le(1, h + 12);
+    internal::store_i32_le(std::int32_t(V), h + 16);
+    internal::store_f32_le(start_frame, h + 20);
+    internal::store_f32_le(sample_rate, h + 24);
+    internal::store_i32_le(std::int32_t(F), h + 28);
+    os.write(reinterpret_cast<const char*>(h), sizeof(h));
+
+    std::vector<unsigned char> bytes(12 * V);
+    for(std::size_t f = 0; f < F; ++f) {
+      const double* xyz = seq.frame(f);
+      for(std::size_t i = 0; i < 3 * V; ++i) {
+        const float x = static_cast<float>(xyz[i]); // round to nearest
+        if(!std::isfinite(x))
+          throw Invalid_input_error(filename + ": frame " + std::to_string(f) + ", vertex "
+                                    + std::to_string(i / 3) + ": coordinate "
+                                    + internal::float_to_string(xyz[i]) + " is outside the float32 range");
+        internal::store_f32_le(x, bytes.data() + 4 * i);
+      }
+      if(!os.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size())))
+        throw IO_error(filename + ": write error in frame " + std::to_string(f));
+    }
+  });
+}
+
+} // namespace IO
+} // namespace Mesh_sequence_compression
+} // namespace CGAL
+
+#endif // CGAL_MESH_SEQUENCE_COMPRESSION_IO_PC2_H

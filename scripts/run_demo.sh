@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Installs the dependencies, builds the command-line tool, makes the shipped sample (an
+# animated articulated creature) and runs the main job on it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install_dependencies.sh
+build=build/demo
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DMSC_BUILD_TESTS=OFF -DMSC_BUILD_BENCHMARKS=OFF > /dev/null
+cmake --build "$build" -j "$(nproc)" --target mesh_sequence_codec make_sample_sequence
+tool="$build/examples/Mesh_sequence_compression"
+"$tool/make_sample_sequence" "$build/sample"
+"$tool/mesh_sequence_codec" stats --mesh "$build/sample/creature.obj" --frames "$build/sample/creature.pc2"

@@ -1,0 +1,44 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.14)
+project(Mesh_sequence_compression_Tests LANGUAGES CXX)
+
+# Tests keep their checks: no NDEBUG, whatever the build type.
+foreach(flags CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO CMAKE_CXX_FLAGS_MINSIZEREL)
+  string(REPLACE "-DNDEBUG" "" ${flags} "${${flags}}")
+endforeach()
+
+# msc_add_test(NAME [LIBS ...]): one executable NAME from NAME.cpp, registered twice in CTest:
+# NAME (cases that need nothing) and NAME_shared_data (cases on ../shared/data, skipped when absent).
+function(msc_add_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL::Mesh_sequence_compression ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                             ${PROJECT_SOURCE_DIR}/../../examples/Mesh_sequence_compression)
+  target_compile_definitions(${name} PRIVATE MSC_DATA_DIR="${MSC_DATA_DIR}"
+                                             MSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}/../..")
+  add_test(NAME ${name} COMMAND ${name})
+  add_test(NAME ${name}_shared_data COMMAND ${name} --data)
+  set_tests_properties(${name}_shared_data PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
+
+msc_add_test(test_foundation)
+msc_add_test(test_io)
+
+# The installed package works for another project through find_package.
+add_test(NAME install_and_consume
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run_install_test.cmake)
+
+# The command-line tool, end to end on the shipped sample.
+if(TARGET mesh_sequence_codec AND TARGET make_sample_sequence)
+  foreach(step stats compare errors)
+    add_test(NAME cli_${step}
+             COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:mesh_sequence_codec>
+                     -DSAMPLE=$<TARGET_FILE:make_sample_sequence>
+                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_${step} -DSTEP=${step}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_test.cmake)
+  endforeach()
+endif()

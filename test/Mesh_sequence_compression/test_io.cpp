@@ -1,0 +1,750 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tests of the I/O of the package: PC2 point caches, reference meshes, sequences of mesh
+// files, OBJ output and atomic file replacement. Test files are made here, byte by byte
+// where the format matters, so that the readers are checked against an independent encoder.
+
+#include <CGAL/Mesh_sequence_compression/IO/PC2.h>
+#include <CGAL/Mesh_sequence_compression/IO/mesh_sequence_io.h>
+#include <CGAL/Mesh_sequence_compression/internal/atomic_file.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include "test_support.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <new>
+#include <numeric>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+// ---------------------------------------------------------------- allocation probe
+// The largest single allocation made while `g_probe` is on, to check that absurd PC2
+// headers are rejected before memory is reserved for them.
+static std::atomic<bool> g_probe{false};
+static std::atomic<std::size_t> g_largest_allocation{0};
+
+void* operator new(std::size_t n)
+{
+  if(g_probe.load(std::memory_order_relaxed)) {
+    std::size_t cur = g_largest_allocation.load();
+    while(n > cur && !g_largest_allocation.compare_exchange_weak(cur, n)) {}
+  }
+  if(void* p = std::malloc(n == 0 ? 1 : n))
+    return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+namespace MSC = CGAL::Mesh_sequence_compression;
+namespace fs = std::filesystem;
+using MSC::Mesh_sequence;
+using MSC::IO_error;
+using MSC::Invalid_input_error;
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Surface_mesh;
+typedef CGAL::Polyhedron_3<K> Polyhedron;
+
+// ---------------------------------------------------------------- helpers
+
+// A temporary folder removed at the end of the case, also when a check aborts it.
+struct Temp_dir
+{
+  fs::path path = msc_test::temp_dir("io");
+  ~Temp_dir() { std::error_code ec; fs::remove_all(path, ec); }
+};
+
+std::uint32_t bits_of(float f) { std::uint32_t u; std::memcpy(&u, &f, 4); return u; }
+float float_of(std::uint32_t u) { float f; std::memcpy(&f, &u, 4); return f; }
+std::uint64_t bits_of(double d) { std::uint64_t u; std::memcpy(&u, &d, 8); return u; }
+
+// An independent little-endian PC2 encoder.
+struct Bytes
+{
+  std::string b;
+  void u32(std::uint32_t u) { for(int i = 0; i < 4; ++i) b.push_back(char((u >> (8 * i)) & 0xFF)); }
+  void i32(std::int32_t i) { u32(static_cast<std::uint32_t>(i)); }
+  void f32(float f) { u32(bits_of(f)); }
+};
+
+Bytes pc2_header(std::int32_t points, std::int32_t samples, std::int32_t version = 1,
+                 float start = 0.f, float rate = 1.f)
+{
+  Bytes h;
+  h.b.append("POINTCACHE2", 11);
+  h.b.push_back('\0');
+  h.i32(version); h.i32(points); h.f32(start); h.f32(rate); h.i32(samples);
+  return h;
+}
+
+// A PC2 file of `points` points and `samples` samples: coordinate c of vertex v in sample s is
+// value(s, v, c).
+template <typename Value>
+std::string pc2_bytes(std::int32_t points, std::int32_t samples, Value value, float start = 0.f)
+{
+  Bytes b = pc2_header(points, samples, 1, start);
+  for(int s = 0; s < samples; ++s)
+    for(int v = 0; v < points; ++v)
+      for(int c = 0; c < 3; ++c)
+        b.f32(value(s, v, c));
+  return b.b;
+}
+
+float simple_value(int s, int v, int c) { return float(s) * 100.f + float(v) + 0.25f * float(c); }
+
+void write_bytes(const fs::path& p, const std::string& bytes)
+{
+  std::ofstream os(p, std::ios::binary);
+  os.write(bytes.data(), std::streamsize(bytes.size()));
+  MSC_REQUIRE(os.good());
+}
+
+std::string read_bytes(const fs::path& p)
+{
+  std::ifstream is(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>());
+}
+
+void write_text(const fs::path& p, const std::string& text) { write_bytes(p, text); }
+
+std::size_t count_files(const fs::path& dir)
+{
+  return std::size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+// A sequence of V vertices (no triangles) whose frames come from the given values.
+Mesh_sequence points_only(std::size_t V, const std::vector<std::vector<double> >& frames)
+{
+  Mesh_sequence seq(V, {});
+  for(const std::vector<double>& f : frames)
+    seq.append_frame(f.data());
+  return seq;
+}
+
+// A tetrahedron written with a shuffled vertex order, plus an isolated vertex (index 2).
+// Vertex i is at (i, 10 i + 1, -i / 4) so its position identifies it.
+const char* tetra_obj =
+  "# tetrahedron, vertex 2 isolated\n"
+  "v 0 1 -0\n"
+  "v 1 11 -0.25\n"
+  "v 2 21 -0.5\n"
+  "v 3 31 -0.75\n"
+  "v 4 41 -1\n"
+  "f 1 4 2\n"
+  "f 1 5 4\n"
+  "f 1 2 5\n"
+  "f 2 4 5\n";
+const std::vector<Mesh_sequence::Triangle> tetra_triangles = {{{0, 3, 1}}, {{0, 4, 3}}, {{0, 1, 4}}, {{1, 3, 4}}};
+std::array<double, 3> tetra_point(std::size_t i) { return {{double(i), 10.0 * double(i) + 1.0, -double(i) / 4.0}}; }
+
+std::string tetra_obj_shifted(double shift)
+{
+  std::ostringstream os;
+  os.precision(17);
+  for(std::size_t i = 0; i < 5; ++i) {
+    const std::array<double, 3> p = tetra_point(i);
+    os << "v " << p[0] + shift << ' ' << p[1] << ' ' << p[2] << '\n';
+  }
+  for(const auto& t : tetra_triangles)
+    os << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+  return os.str();
+}
+
+template <typename Mesh>
+void check_reference_order(const Mesh& tm)
+{
+  MSC_REQUIRE(num_vertices(tm) == 5);
+  MSC_REQUIRE(num_faces(tm) == 4);
+  auto vim = CGAL::get_initialized_vertex_index_map(tm);
+  auto vpm = get(CGAL::vertex_point, tm);
+  std::vector<bool> seen(5, false);
+  for(auto v : vertices(tm)) {
+    const std::size_t i = std::size_t(get(vim, v));
+    MSC_REQUIRE(i < 5);
+    seen[i] = true;
+    const std::array<double, 3> expected = tetra_point(i);
+    MSC_CHECK(get(vpm, v).x() == expected[0]);
+    MSC_CHECK(get(vpm, v).y() == expected[1]);
+    MSC_CHECK(get(vpm, v).z() == expected[2]);
+  }
+  MSC_CHECK(std::count(seen.begin(), seen.end(), true) == 5);
+  // Through the package's own conversion, which uses the vertex index map.
+  const Mesh_sequence seq(tm);
+  MSC_CHECK(seq.number_of_vertices() == 5);
+  MSC_CHECK(seq.triangles() == tetra_triangles);
+  for(std::size_t i = 0; i < 5; ++i)
+    MSC_CHECK(seq.position(0, i) == tetra_point(i));
+}
+
+std::vector<std::vector<std::size_t> > components(const Mesh_sequence& seq)
+{
+  std::vector<std::size_t> parent(seq.number_of_vertices());
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto find = [&](std::size_t x) { while(parent[x] != x) x = parent[x] = parent[parent[x]]; return x; };
+  for(const auto& t : seq.triangles()) {
+    parent[find(t[0])] = find(t[1]);
+    parent[find(t[1])] = find(t[2]);
+  }
+  std::map<std::size_t, std::vector<std::size_t> > groups;
+  for(std::size_t v = 0; v < parent.size(); ++v)
+    groups[find(v)].push_back(v);
+  std::vector<std::vector<std::size_t> > out;
+  for(auto& g : groups)
+    out.push_back(g.second);
+  return out;
+}
+
+} // namespace
+
+// ================================================================ PC2
+
+MSC_TEST_CASE("pc2/read_independently_encoded_file")
+{
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  const fs::path f = dir / "a.pc2";
+  write_bytes(f, pc2_bytes(4, 3, simple_value, 7.5f));
+  const MSC::IO::PC2_header h = MSC::IO::read_PC2_header(f.string());
+  MSC_CHECK(h.version == 1);
+  MSC_CHECK(h.number_of_points == 4);
+  MSC_CHECK(h.number_of_samples == 3);
+  MSC_CHECK(h.start_frame == 7.5f);
+  MSC_CHECK(h.sample_rate == 1.f);
+
+  Mesh_sequence seq(4, {});
+  MSC::IO::read_PC2(f.string(), seq);
+  MSC_REQUIRE(seq.number_of_frames() == 3);
+  for(int s = 0; s < 3; ++s)
+    for(int v = 0; v < 4; ++v)
+      for(int c = 0; c < 3; ++c)
+        MSC_CHECK(seq.position(std::size_t(s), std::size_t(v))[std::size_t(c)] == double(simple_value(s, v, c)));
+}
+
+MSC_TEST_CASE("pc2/round_trip_bit_exact")
+{
+  // Random float bit patterns (all finite ones are fair game), plus the edge cases.
+  std::mt19937 rng(12345);
+  const std::size_t V = 37, F = 11;
+  std::vector<float> values;
+  const float specials[] = {0.f, -0.f, std::numeric_limits<float>::denorm_min(), -std::numeric_limits<float>::denorm_min(),
+                            float_of(0x007FFFFFu), float_of(0x807FFFFFu), std::numeric_limits<float>::min(),
+                            std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(), 1.f, -1.f};
+  values.assign(std::begin(specials), std::end(specials));
+  while(values.size() < 3 * V * F) {
+    const float x = float_of(static_cast<std::uint32_t>(rng()));
+    if(std::isfinite(x))
+      values.push_back(x);
+  }
+  std::size_t subnormals = 0;
+  for(float x : values) subnormals += (std::fpclassify(x) == FP_SUBNORMAL);
+  MSC_CHECK(subnormals >= 4);
+
+  std::vector<std::vector<double> > frames(F, std::vector<double>(3 * V));
+  for(std::size_t i = 0; i < values.size(); ++i)
+    frames[i / (3 * V)][i % (3 * V)] = double(values[i]);
+  const Mesh_sequence seq = points_only(V, frames);
+
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  const fs::path f = dir / "r.pc2";
+  MSC::IO::write_PC2(f.string(), seq, 3.f, 0.5f);
+
+  // The bytes are exactly those of the independent encoder.
+  const std::string expected = pc2_bytes(std::int32_t(V), std::int32_t(F),
+    [&](int s, int v, int c) { return values[3 * V * std::size_t(s) + 3 * std::size_t(v) + std::size_t(c)]; }, 3.f);
+  std::string got = read_bytes(f);
+  MSC_REQUIRE(got.size() == expected.size());
+  MSC_CHECK(got.substr(0, 24) == expected.substr(0, 24));
+  MSC_CHECK(got.substr(32) == expected.substr(32));
+  MSC_CHECK(MSC::IO::read_PC2_header(f.string()).sample_rate == 0.5f);
+  MSC_CHECK(MSC::IO::read_PC2_header(f.string()).start_frame == 3.f);
+
+  Mesh_sequence back(V, {});
+  MSC::IO::read_PC2(f.string(), back);
+  MSC_REQUIRE(back.number_of_frames() == F);
+  std::size_t mismatches = 0;
+  for(std::size_t i = 0; i < values.size(); ++i)
+    mismatches += bits_of(float(back.coordinates()[i])) != bits_of(values[i])
+               || bits_of(back.coordinates()[i]) != bits_of(double(values[i]));
+  MSC_CHECK(mismatches == 0);
+  MSC_CHECK(std::signbit(back.coordinates()[1]) && back.coordinates()[1] == 0.0); // -0 kept
+}
+
+MSC_TEST_CASE("pc2/write_rounds_to_nearest_float")
+{
+  const std::vector<double> frame = {0.1, 1.0 / 3.0, -2.0 / 3.0, 1e-40, 16777217.0, 3.4028235e38};
+  const Mesh_sequence seq = points_only(2, {frame});
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  const fs::path f = dir / "r.pc2";
+  MSC::IO::write_PC2(f.string(), seq);
+  Mesh_sequence back(2, {});
+  MSC::IO::read_PC2(f.string(), back);
+  for(std::size_t i = 0; i < frame.size(); ++i) {
+    MSC_CHECK(back.coordinates()[i] == double(static_cast<float>(frame[i])));
+    // nearest: no float is closer
+    const float x = static_cast<float>(frame[i]);
+    MSC_CHECK(std::abs(double(x) - frame[i]) <= std::abs(double(std::nextafter(x, std::numeric_limits<float>::infinity())) - frame[i]));
+    MSC_CHECK(std::abs(double(x) - frame[i]) <= std::abs(double(std::nextafter(x, -std::numeric_limits<float>::infinity())) - frame[i]));
+  }
+  MSC_CHECK(back.coordinates()[4] == 16777216.0); // tie rounded to even
+}
+
+MSC_TEST_CASE("pc2/multi_file_concatenation")
+{
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  write_bytes(dir / "p1.pc2", pc2_bytes(3, 2, simple_value, 0.f));
+  write_bytes(dir / "p2.pc2", pc2_bytes(3, 3, [](int s, int v, int c) { return simple_value(s + 2, v, c); }, 2.f));
+  Mesh_sequence seq(3, {});
+  const std::vector<MSC::IO::PC2_header> h =
+    MSC::IO::read_PC2({(dir / "p1.pc2").string(), (dir / "p2.pc2").string()}, seq);
+  MSC_REQUIRE(h.size() == 2);
+  MSC_CHECK(h[0].number_of_samples == 2 && h[1].number_of_samples == 3 && h[1].start_frame == 2.f);
+  MSC_REQUIRE(seq.number_of_frames() == 5);
+  for(int s = 0; s < 5; ++s)
+    for(int v = 0; v < 3; ++v)
+      MSC_CHECK(seq.position(std::size_t(s), std::size_t(v))[2] == double(simple_value(s, v, 2)));
+
+  // A bad second part leaves the sequence unchanged (all parts are checked first).
+  write_bytes(dir / "bad.pc2", pc2_bytes(4, 1, simple_value));
+  MSC_CHECK_THROWS(MSC::IO::read_PC2({(dir / "p1.pc2").string(), (dir / "bad.pc2").string()}, seq),
+                   Invalid_input_error, "bad.pc2");
+  MSC_CHECK(seq.number_of_frames() == 5);
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(std::vector<std::string>{}, seq), Invalid_input_error, "no PC2 file");
+}
+
+MSC_TEST_CASE("pc2/bad_input_each_has_its_error")
+{
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  const std::string good = pc2_bytes(3, 2, simple_value);
+  Mesh_sequence seq(3, {});
+  auto file = [&](const std::string& name, const std::string& bytes) {
+    write_bytes(dir / name, bytes);
+    return (dir / name).string();
+  };
+
+  std::string b = good; b[5] = 'X';
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(file("magic.pc2", b), seq), IO_error, "magic.pc2: not a PC2 point cache (wrong magic");
+  b = good; b[11] = 'Z'; // the terminating zero is part of the magic
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(file("magic0.pc2", b), seq), IO_error, "wrong magic");
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(file("short.pc2", good.substr(0, 20)), seq), IO_error, "too short for a PC2 header");
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(file("trunc.pc2", good.substr(0, good.size() - 1)), seq), IO_error,
+                   "trunc.pc2: truncated PC2 file");
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(file("trail.pc2", good + "xyz"), seq), IO_error, "3 trailing bytes");
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(file("trailframe.pc2", good + std::string(36, '\0')), seq), IO_error,
+                   "36 trailing bytes");
+  b = good; { Bytes v; v.i32(2); b.replace(12, 4, v.b); }
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(file("version.pc2", b), seq), IO_error, "unsupported PC2 version 2");
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(file("negpts.pc2", pc2_header(-3, 1).b + std::string(36, '\0')), seq), IO_error,
+                   "invalid number of points -3");
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(file("negs.pc2", pc2_header(3, -1).b), seq), IO_error,
+                   "invalid negative number of samples -1");
+
+  // Absurd counts in a 100-byte file: rejected from the header, without allocating for them.
+  const std::int32_t big = std::numeric_limits<std::int32_t>::max();
+  const std::string absurd[] = {pc2_header(big, big).b + std::string(68, '\0'),
+                                pc2_header(1 << 30, 1).b + std::string(68, '\0'),
+                                pc2_header(1, big).b + std::string(68, '\0')};
+  for(int i = 0; i < 3; ++i) {
+    const std::string name = file("absurd" + std::to_string(i) + ".pc2", absurd[i]);
+    MSC_CHECK(fs::file_size(name) == 100);
+    g_largest_allocation = 0;
+    g_probe = true;
+    bool thrown = false;
+    try { MSC::IO::read_PC2(name, seq); } catch(const IO_error& e) {
+      thrown = std::string(e.what()).find("truncated PC2 file or corrupt header") != std::string::npos;
+    }
+    g_probe = false;
+    MSC_CHECK(thrown);
+    MSC_CHECK(g_largest_allocation.load() < (1u << 16));
+  }
+
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(file("nan.pc2", pc2_bytes(3, 2, [](int s, int v, int c) {
+                     return (s == 1 && v == 2 && c == 1) ? std::numeric_limits<float>::quiet_NaN() : 1.f; })), seq),
+                   Invalid_input_error, "nan.pc2: frame 1, vertex 2 has a non-finite coordinate (NaN)");
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(file("inf.pc2", pc2_bytes(3, 2, [](int s, int v, int c) {
+                     return (s == 0 && v == 1 && c == 0) ? -std::numeric_limits<float>::infinity() : 1.f; })), seq),
+                   Invalid_input_error, "inf.pc2: frame 0, vertex 1 has a non-finite coordinate (infinite)");
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(file("count.pc2", pc2_bytes(4, 2, simple_value)), seq), Invalid_input_error,
+                   "count.pc2: the PC2 file has 4 points per sample but the mesh has 3 vertices");
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(file("zero.pc2", pc2_header(3, 0).b), seq), Invalid_input_error,
+                   "zero.pc2: the PC2 file contains zero frames");
+  MSC_CHECK_THROWS(MSC::IO::read_PC2((dir / "missing.pc2").string(), seq), IO_error, "missing.pc2: no such file");
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(dir.string(), seq), IO_error, "is a folder");
+  MSC_CHECK(seq.number_of_frames() == 0); // nothing appended by any failed read
+
+  // An unreadable file (permissions; skipped when running as root, who reads anything).
+  const std::string locked = file("locked.pc2", good);
+  fs::permissions(locked, fs::perms::none);
+  if(!std::ifstream(locked))
+    MSC_CHECK_THROWS(MSC::IO::read_PC2(locked, seq), IO_error, "locked.pc2: cannot open the file for reading");
+  fs::permissions(locked, fs::perms::owner_all);
+}
+
+MSC_TEST_CASE("pc2/write_errors_leave_target_untouched")
+{
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  const fs::path target = dir / "out.pc2";
+  write_text(target, "previous content");
+  MSC_CHECK_THROWS(MSC::IO::write_PC2(target.string(), Mesh_sequence(3, {})), Invalid_input_error,
+                   "at least one of each");
+  const Mesh_sequence huge = points_only(1, {{0.0, 1.0, 2.0}, {0.0, 1e300, 2.0}});
+  MSC_CHECK_THROWS(MSC::IO::write_PC2(target.string(), huge), Invalid_input_error,
+                   "frame 1, vertex 0: coordinate 1e+300 is outside the float32 range");
+  MSC_CHECK_THROWS(MSC::IO::write_PC2(target.string(), points_only(1, {{0.0, 1.0, 2.0}}), std::nanf("")),
+                   Invalid_input_error, "must be finite");
+  MSC_CHECK(read_bytes(target) == "previous content");
+  MSC_CHECK(count_files(dir) == 1); // no temporary left behind
+  MSC_CHECK_THROWS(MSC::IO::write_PC2((dir / "no_such_folder" / "x.pc2").string(), points_only(1, {{0.0, 1.0, 2.0}})),
+                   IO_error, "cannot create a temporary file");
+}
+
+// ================================================================ atomic output
+
+MSC_TEST_CASE("atomic/throwing_writer_keeps_old_file")
+{
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  const fs::path target = dir / "t.bin";
+  write_text(target, "old");
+  struct Boom {};
+  bool caught = false;
+  try {
+    MSC::internal::write_file_atomically(target.string(), [](std::ostream& os) {
+      os << "new partial content";
+      os.flush();
+      throw Boom();
+    });
+  } catch(const Boom&) { caught = true; }
+  MSC_CHECK(caught);
+  MSC_CHECK(read_bytes(target) == "old");
+  MSC_CHECK(count_files(dir) == 1);
+
+  // A writer that puts its stream in a failed state is an IO_error, not a silent success.
+  MSC_CHECK_THROWS(MSC::internal::write_file_atomically(target.string(), [](std::ostream& os) {
+                     os << "x"; os.setstate(std::ios::badbit); }),
+                   IO_error, "write error");
+  MSC_CHECK(read_bytes(target) == "old");
+  MSC_CHECK(count_files(dir) == 1);
+
+  // Success replaces the content, binary-safe.
+  const std::string payload("a\0b\r\nc", 6);
+  MSC::internal::write_file_atomically(target.string(), [&](std::ostream& os) { os.write(payload.data(), 6); });
+  MSC_CHECK(read_bytes(target) == payload);
+  MSC_CHECK(count_files(dir) == 1);
+  MSC_CHECK_THROWS(MSC::internal::write_file_atomically(dir.string(), [](std::ostream&) {}), IO_error, "is a folder");
+}
+
+// ================================================================ reference meshes
+
+MSC_TEST_CASE("mesh/order_kept_surface_mesh_and_polyhedron")
+{
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  write_text(dir / "tetra.obj", tetra_obj);
+  Surface_mesh sm;
+  CGAL::make_triangle(K::Point_3(9, 9, 9), K::Point_3(8, 8, 8), K::Point_3(7, 7, 7), sm); // cleared by the reader
+  MSC::IO::read_reference_mesh((dir / "tetra.obj").string(), sm);
+  check_reference_order(sm);
+  // Surface_mesh: face j is the j-th triangle of the file, starting at the same vertex.
+  for(std::size_t j = 0; j < 4; ++j) {
+    const Surface_mesh::Face_index f(static_cast<Surface_mesh::size_type>(j));
+    auto h = halfedge(f, sm);
+    MSC_CHECK(std::size_t(source(h, sm)) == tetra_triangles[j][0]
+           || std::size_t(target(h, sm)) == tetra_triangles[j][0]
+           || std::size_t(target(next(h, sm), sm)) == tetra_triangles[j][0]);
+  }
+  // A user vertex point map receives the points.
+  Surface_mesh sm2;
+  auto p2 = sm2.add_property_map<Surface_mesh::Vertex_index, K::Point_3>("v:p2", K::Point_3(-7, -7, -7)).first;
+  MSC::IO::read_reference_mesh((dir / "tetra.obj").string(), sm2, CGAL::parameters::vertex_point_map(p2));
+  MSC_REQUIRE(num_vertices(sm2) == 5);
+  for(auto v : vertices(sm2)) {
+    MSC_CHECK(get(p2, v).y() == tetra_point(std::size_t(v))[1]);
+    MSC_CHECK(sm2.point(v) != get(p2, v));
+  }
+  Polyhedron P;
+  MSC::IO::read_reference_mesh((dir / "tetra.obj").string(), P);
+  check_reference_order(P);
+
+  // OFF and PLY give the same mesh.
+  std::ostringstream off, ply;
+  off << "OFF\n5 4 0\n";
+  ply << "ply\nformat ascii 1.0\nelement vertex 5\nproperty double x\nproperty double y\nproperty double z\n"
+         "element face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  for(std::size_t i = 0; i < 5; ++i) {
+    const auto p = tetra_point(i);
+    off << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    ply << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+  }
+  for(const auto& t : tetra_triangles) {
+    off << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+    ply << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+  }
+  write_text(dir / "tetra.off", off.str());
+  write_text(dir / "tetra.PLY", ply.str()); // extension case ignored
+  Surface_mesh sm_off, sm_ply;
+  MSC::IO::read_reference_mesh((dir / "tetra.off").string(), sm_off);
+  check_reference_order(sm_off);
+  MSC::IO::read_reference_mesh((dir / "tetra.PLY").string(), sm_ply);
+  check_reference_order(sm_ply);
+
+  // Soup level: same order, the isolated vertex kept, the file's positions as frame 0.
+  const Mesh_sequence seq = MSC::IO::read_mesh_sequence((dir / "tetra.obj").string());
+  MSC_CHECK(seq.number_of_vertices() == 5 && seq.number_of_frames() == 1);
+  MSC_CHECK(seq.triangles() == tetra_triangles);
+  for(std::size_t i = 0; i < 5; ++i)
+    MSC_CHECK(seq.position(0, i) == tetra_point(i));
+}
+
+MSC_TEST_CASE("mesh/bad_input_each_has_its_error")
+{
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  auto file = [&](const std::string& name, const std::string& text) {
+    write_text(dir / name, text);
+    return (dir / name).string();
+  };
+  Surface_mesh sm;
+  const std::string v4 = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("quad.obj", v4 + "f 1 2 3\nf 1 2 3 4\n"), sm),
+                   Invalid_input_error, "quad.obj: non-triangle face 1 (4 vertices)");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("range.obj", v4 + "f 1 2 3\nf 1 2 5\n"), sm),
+                   Invalid_input_error, "range.obj: face 1 refers to a vertex out of range");
+  // OBJ index 0 does not exist; CGAL's reader maps it to one past the last vertex
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("zero.obj", v4 + "f 1 2 0\n"), sm),
+                   Invalid_input_error, "zero.obj: face 0 refers to a vertex out of range");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("negrange.obj", v4 + "f 1 2 -7\n"), sm),
+                   IO_error, "negrange.obj: cannot be read");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("repeat.obj", v4 + "f 1 2 2\n"), sm),
+                   Invalid_input_error, "repeat.obj: face 0 repeats a vertex");
+  // three triangles on the edge (0, 1)
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(
+                     file("fin.obj", v4 + "v 1 1 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n"), sm),
+                   Invalid_input_error, "fin.obj: the mesh is non-manifold or inconsistently oriented");
+  // two triangles sharing the edge (0, 1) in the same direction
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("orient.obj", v4 + "f 1 2 3\nf 1 2 4\n"), sm),
+                   Invalid_input_error, "non-manifold or inconsistently oriented: edge (0, 1) is used in the same direction");
+  // two fans joined at a vertex (a "bow tie")
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(
+                     file("bowtie.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv -1 0 0\nv 0 -1 0\nf 1 2 3\nf 1 4 5\n"), sm),
+                   Invalid_input_error, "non-manifold or inconsistently oriented");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("noface.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), sm),
+                   IO_error, "noface.off");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("empty.obj", ""), sm), IO_error, "empty.obj: cannot be read as a obj file");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("syntax.obj", "v 0 0 0\nqq 1 2\n"), sm), IO_error,
+                   "syntax.obj: cannot be read");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("mesh.stl", "solid x\nendsolid x\n"), sm), IO_error,
+                   "unsupported mesh file extension '.stl'");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh((dir / "missing.obj").string(), sm), IO_error, "missing.obj: no such file");
+  // A binary PLY can hold a NaN, which the text readers refuse to parse.
+  {
+    Bytes b;
+    b.b = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+          "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, std::numeric_limits<float>::quiet_NaN(), 0};
+    for(float x : xyz) b.f32(x);
+    b.b.push_back(3); b.i32(0); b.i32(1); b.i32(2);
+    MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("nan.ply", b.b), sm), Invalid_input_error,
+                     "nan.ply: vertex 2 has a non-finite coordinate");
+  }
+}
+
+// ================================================================ sequences of mesh files
+
+MSC_TEST_CASE("frames/natural_order")
+{
+  using MSC::IO::internal::natural_less;
+  MSC_CHECK(natural_less("frame2.obj", "frame10.obj"));
+  MSC_CHECK(!natural_less("frame10.obj", "frame2.obj"));
+  MSC_CHECK(natural_less("frame0009.obj", "frame10.obj"));
+  MSC_CHECK(natural_less("a.obj", "b.obj"));
+  MSC_CHECK(natural_less("f1.obj", "f1a.obj") != natural_less("f1a.obj", "f1.obj"));
+  MSC_CHECK(natural_less("x01", "x1") != natural_less("x1", "x01")); // strict weak order: a fixed tie-break
+  MSC_CHECK(!natural_less("x1", "x1"));
+}
+
+MSC_TEST_CASE("frames/list_and_folder")
+{
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  const fs::path frames = dir / "frames";
+  fs::create_directories(frames);
+  // written out of order; frame k shifted by k in x
+  const int order[] = {10, 2, 1, 0};
+  for(int k : order)
+    write_text(frames / ("frame" + std::to_string(k) + ".obj"), tetra_obj_shifted(double(k)));
+  write_text(frames / "notes.txt", "not a frame");
+  write_text(frames / ".hidden.obj", "junk");
+  const Mesh_sequence seq = MSC::IO::read_mesh_frames_in_folder(frames.string());
+  MSC_REQUIRE(seq.number_of_frames() == 4);
+  MSC_CHECK(seq.triangles() == tetra_triangles);
+  const double expected_shift[] = {0, 1, 2, 10};
+  for(std::size_t f = 0; f < 4; ++f)
+    for(std::size_t v = 0; v < 5; ++v)
+      MSC_CHECK(seq.position(f, v)[0] == tetra_point(v)[0] + expected_shift[f]);
+
+  const Mesh_sequence listed = MSC::IO::read_mesh_frames({(frames / "frame2.obj").string(), (frames / "frame1.obj").string()});
+  MSC_REQUIRE(listed.number_of_frames() == 2);
+  MSC_CHECK(listed.position(0, 0)[0] == 2.0 && listed.position(1, 0)[0] == 1.0);
+
+  // Different connectivity: the file and the first differing face are named.
+  std::string other = tetra_obj_shifted(0);
+  other.replace(other.find("f 1 5 4"), 7, "f 5 4 1"); // face 1, same triangle rotated: different
+  write_text(dir / "rot.obj", other);
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_frames({(frames / "frame0.obj").string(), (dir / "rot.obj").string()}),
+                   Invalid_input_error, "rot.obj: connectivity differs from the reference");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_frames({(frames / "frame0.obj").string(), (dir / "rot.obj").string()}),
+                   Invalid_input_error, "at face 1: (4, 3, 0) instead of (0, 4, 3)");
+  write_text(dir / "fewer.obj", tetra_obj_shifted(0).substr(0, tetra_obj_shifted(0).rfind("f ")));
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_frames({(frames / "frame0.obj").string(), (dir / "fewer.obj").string()}),
+                   Invalid_input_error, "fewer.obj: connectivity differs from the reference");
+  write_text(dir / "morev.obj", "v 9 9 9\n" + tetra_obj_shifted(0));
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_frames({(frames / "frame0.obj").string(), (dir / "morev.obj").string()}),
+                   Invalid_input_error, "morev.obj: has 6 vertices but the reference");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_frames({(frames / "frame0.obj").string(), (dir / "gone.obj").string()}),
+                   IO_error, "gone.obj: no such file");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_frames({}), Invalid_input_error, "no mesh file");
+
+  // Folder errors.
+  fs::create_directories(dir / "empty");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_frames_in_folder((dir / "empty").string()), IO_error, "no .obj, .off or .ply file");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_frames_in_folder((dir / "nope").string()), IO_error, "not a folder");
+  write_text(frames / "frame11.off", "OFF\n");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_frames_in_folder(frames.string()), IO_error, "mixes");
+}
+
+MSC_TEST_CASE("frames/obj_write_read_bit_exact")
+{
+  std::mt19937_64 rng(777);
+  std::uniform_real_distribution<double> U(-100.0, 100.0);
+  Mesh_sequence seq(5, tetra_triangles);
+  for(int f = 0; f < 3; ++f) {
+    std::vector<double> xyz(15);
+    for(double& x : xyz) x = U(rng) * std::pow(10.0, double(int(rng() % 40)) - 20.0);
+    if(f == 0) { xyz[0] = -0.0; xyz[1] = 0.1; xyz[2] = 1.0 / 3.0; xyz[3] = 1e-300; xyz[4] = 5e-324; xyz[5] = 1.7976931348623157e308; }
+    seq.append_frame(xyz.data());
+  }
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  const std::vector<std::string> files = MSC::IO::write_OBJ_frames((dir / "out").string(), "pose_", seq);
+  MSC_REQUIRE(files.size() == 3);
+  MSC_CHECK(fs::path(files[2]).filename() == "pose_0002.obj");
+  const Mesh_sequence back = MSC::IO::read_mesh_frames_in_folder((dir / "out").string());
+  MSC_REQUIRE(back.number_of_frames() == 3);
+  MSC_CHECK(back.triangles() == seq.triangles());
+  std::size_t mismatches = 0;
+  for(std::size_t i = 0; i < seq.coordinates().size(); ++i)
+    mismatches += bits_of(back.coordinates()[i]) != bits_of(seq.coordinates()[i]);
+  MSC_CHECK(mismatches == 0);
+
+  MSC::IO::write_OBJ((dir / "one.obj").string(), seq, 1);
+  const Mesh_sequence one = MSC::IO::read_mesh_sequence((dir / "one.obj").string());
+  MSC_CHECK(one.coordinates() == std::vector<double>(seq.frame(1), seq.frame(1) + 15));
+  MSC_CHECK_THROWS(MSC::IO::write_OBJ((dir / "bad.obj").string(), seq, 3), Invalid_input_error, "cannot write frame 3");
+  MSC_CHECK(!fs::exists(dir / "bad.obj"));
+}
+
+MSC_TEST_CASE("frames/mesh_plus_pc2")
+{
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  write_text(dir / "tetra.obj", tetra_obj);
+  write_bytes(dir / "a.pc2", pc2_bytes(5, 2, simple_value));
+  write_bytes(dir / "b.pc2", pc2_bytes(5, 1, [](int s, int v, int c) { return simple_value(s + 2, v, c); }));
+  const Mesh_sequence seq = MSC::IO::read_mesh_sequence((dir / "tetra.obj").string(),
+                                                        {(dir / "a.pc2").string(), (dir / "b.pc2").string()});
+  MSC_CHECK(seq.triangles() == tetra_triangles);
+  MSC_REQUIRE(seq.number_of_frames() == 3); // the OBJ positions are not a frame
+  MSC_CHECK(seq.position(0, 4)[0] == double(simple_value(0, 4, 0)));
+  MSC_CHECK(seq.position(2, 3)[1] == double(simple_value(2, 3, 1)));
+  write_bytes(dir / "c.pc2", pc2_bytes(4, 1, simple_value));
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_sequence((dir / "tetra.obj").string(), {(dir / "c.pc2").string()}),
+                   Invalid_input_error, "4 points per sample but the mesh has 5 vertices");
+}
+
+// ================================================================ shared data
+
+namespace {
+
+struct Data_case { const char* dir; const char* obj; std::vector<const char*> pc2; std::size_t V, T, F, components; };
+
+void check_data_sequence(const Data_case& c)
+{
+  const fs::path root = msc_test::require_data_dir() / c.dir;
+  std::vector<std::string> pc2;
+  for(const char* p : c.pc2) pc2.push_back((root / p).string());
+  const Mesh_sequence seq = MSC::IO::read_mesh_sequence((root / c.obj).string(), pc2);
+  MSC_CHECK(seq.number_of_vertices() == c.V);
+  MSC_CHECK(seq.number_of_triangles() == c.T);
+  MSC_CHECK(seq.number_of_frames() == c.F);
+  MSC_CHECK(components(seq).size() == c.components);
+
+  // README: the PC2 values are the OBJ text rounded to float32, so frame 0 matches the OBJ
+  // within half a float32 ulp (|x| < 32 in every set here: at most 2^-20).
+  const Mesh_sequence obj = MSC::IO::read_mesh_sequence((root / c.obj).string());
+  MSC_REQUIRE(obj.number_of_vertices() == c.V);
+  double max_err = 0;
+  for(std::size_t i = 0; i < 3 * c.V; ++i) {
+    max_err = std::max(max_err, std::abs(obj.frame(0)[i] - seq.frame(0)[i]));
+    MSC_CHECK(seq.frame(0)[i] == double(static_cast<float>(obj.frame(0)[i])));
+  }
+  MSC_CHECK(max_err <= 1e-6);
+
+  Surface_mesh sm;
+  MSC::IO::read_reference_mesh((root / c.obj).string(), sm);
+  MSC_CHECK(num_vertices(sm) == c.V && num_faces(sm) == c.T);
+  const Mesh_sequence from_sm(sm);
+  MSC_CHECK(from_sm.triangles() == seq.triangles());
+  MSC_CHECK(from_sm.coordinates() == obj.coordinates());
+}
+
+} // namespace
+
+MSC_TEST_CASE("data/cow")
+{
+  check_data_sequence({"cow", "cow_frame0000.obj", {"cow.pc2"}, 2904, 5804, 204, 1});
+}
+
+MSC_TEST_CASE("data/dance_two_parts")
+{
+  check_data_sequence({"dance", "dance_frame0000.obj", {"dance_part1.pc2", "dance_part2.pc2"}, 7061, 14118, 201, 1});
+  const fs::path root = msc_test::require_data_dir() / "dance";
+  MSC_CHECK(MSC::IO::read_PC2_header((root / "dance_part1.pc2").string()).number_of_samples == 101);
+  MSC_CHECK(MSC::IO::read_PC2_header((root / "dance_part2.pc2").string()).start_frame == 101.f);
+}
+
+MSC_TEST_CASE("data/chicken_41_components")
+{
+  check_data_sequence({"chicken_crossing", "chicken_crossing_frame0000.obj", {"chicken_crossing.pc2"},
+                       3030, 5664, 400, 41});
+}
+
+MSC_TEST_CASE("data/pc2_rewrite_is_byte_identical")
+{
+  // Reading then writing a real cache reproduces the original file byte for byte.
+  const fs::path root = msc_test::require_data_dir() / "cow";
+  const Mesh_sequence seq = MSC::IO::read_mesh_sequence((root / "cow_frame0000.obj").string(),
+                                                        {(root / "cow.pc2").string()});
+  const MSC::IO::PC2_header h = MSC::IO::read_PC2_header((root / "cow.pc2").string());
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  MSC::IO::write_PC2((dir / "cow.pc2").string(), seq, h.start_frame, h.sample_rate);
+  MSC_CHECK(read_bytes(dir / "cow.pc2") == read_bytes(root / "cow.pc2"));
+  Mesh_sequence back(seq.number_of_vertices(), seq.triangles());
+  MSC::IO::read_PC2((dir / "cow.pc2").string(), back);
+  MSC_CHECK(back.coordinates() == seq.coordinates());
+}
+
+MSC_TEST_MAIN()
