@@ -31,6 +31,7 @@ add_test(NAME install_and_consume
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run_install_test.cmake)
+msc_add_test(test_entropy_coding)
 
 # The command-line tool, end to end on the shipped sample.
 if(TARGET mesh_sequence_codec AND TARGET make_sample_sequence)
