@@ -15,3 +15,5 @@ endfunction()
 msc_add_example(mesh_sequence_codec CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Writes the shipped sample: an articulated, animated shape.
 msc_add_example(make_sample_sequence)
+# Loads a mesh and writes the diffusion distance from a vertex as per-vertex colours (PLY).
+msc_add_example(diffusion_distance_example)

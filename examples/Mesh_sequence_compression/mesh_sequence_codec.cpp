@@ -5,6 +5,8 @@
 //   mesh_sequence_codec <command> --help   for a command's options.
 
 #include "mesh_sequence_codec/compare.h"
+#include "mesh_sequence_codec/segment.h"
+#include "mesh_sequence_codec/spectrum.h"
 #include "mesh_sequence_codec/stats.h"
 
 #include <cstring>
@@ -21,6 +23,8 @@ struct Command {
 const Command commands[] = {
   {"stats", &mesh_sequence_codec::run_stats, "statistics of a sequence"},
   {"compare", &mesh_sequence_codec::run_compare, "KG error, RMSE and max error of a sequence against another"},
+  {"spectrum", &mesh_sequence_codec::run_spectrum, "smallest Laplace-Beltrami eigenvalues of a mesh"},
+  {"segment", &mesh_sequence_codec::run_segment, "Reeb-graph segmentation into clusters of similar motion"},
 };
 
 int usage(std::ostream& os)

@@ -32,6 +32,8 @@ add_test(NAME install_and_consume
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run_install_test.cmake)
 msc_add_test(test_entropy_coding)
+msc_add_test(test_diffusion_distance)
+msc_add_test(test_segmentation)
 
 # The command-line tool, end to end on the shipped sample.
 if(TARGET mesh_sequence_codec AND TARGET make_sample_sequence)

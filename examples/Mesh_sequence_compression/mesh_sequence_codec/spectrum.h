@@ -1,0 +1,67 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// mesh_sequence_codec spectrum --mesh M [--eigenpairs N] [--json]
+// Prints the N smallest Laplace–Beltrami eigenvalues of a triangle mesh (cotangent stiffness,
+// lumped mass), ascending, and the seconds the eigenpair computation took. With --json: one
+// object {"eigenvalues": [...], "seconds": s, ...}.
+
+#ifndef MESH_SEQUENCE_CODEC_SPECTRUM_H
+#define MESH_SEQUENCE_CODEC_SPECTRUM_H
+
+#include "common.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Heat_kernel_diffusion_distance_3.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <iomanip>
+#include <limits>
+
+namespace mesh_sequence_codec {
+
+inline int run_spectrum(int argc, char** argv)
+{
+  CLI::App app("Prints the smallest Laplace-Beltrami eigenvalues of a triangle mesh",
+               "mesh_sequence_codec spectrum");
+  std::string mesh;
+  unsigned int eigenpairs = 100;
+  bool as_json = false;
+  app.add_option("--mesh", mesh, "triangle mesh (OBJ/OFF/PLY)")->required();
+  app.add_option("--eigenpairs", eigenpairs, "number of eigenpairs (raised to the number of connected "
+                 "components, lowered to the number of vertices)")
+    ->check(CLI::Range(1u, std::numeric_limits<unsigned int>::max()));
+  app.add_flag("--json", as_json, "print one JSON object");
+  return guarded(app, argc, argv, [&]() {
+    typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+    typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+    Mesh tm;
+    MSC::IO::read_reference_mesh(mesh, tm);
+    const Stopwatch clock;
+    const CGAL::Heat_kernel_diffusion_distance_3<Mesh> dd(
+      tm, MSC::parameters::number_of_eigenpairs(eigenpairs));
+    const double seconds = clock.seconds();
+    if(as_json) {
+      json out;
+      out["eigenvalues"] = dd.eigenvalues();
+      out["seconds"] = seconds;
+      out["vertices"] = dd.number_of_vertices();
+      out["connected_components"] = dd.number_of_connected_components();
+      out["total_area"] = dd.total_area();
+      std::cout << out.dump(2) << std::endl;
+    } else {
+      std::cout << mesh << ": " << dd.number_of_vertices() << " vertices, "
+                << dd.number_of_connected_components() << " connected component(s), area "
+                << dd.total_area() << "\n"
+                << dd.number_of_eigenpairs() << " smallest eigenvalues (ascending):\n"
+                << std::setprecision(12);
+      for(double l : dd.eigenvalues()) std::cout << l << "\n";
+      std::cout << std::setprecision(4) << "seconds: " << seconds << std::endl;
+    }
+    return 0;
+  });
+}
+
+} // namespace mesh_sequence_codec
+
+#endif // MESH_SEQUENCE_CODEC_SPECTRUM_H

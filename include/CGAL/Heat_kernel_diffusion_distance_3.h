@@ -1,0 +1,448 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Heat-kernel diffusion distance on a triangle mesh, from the smallest eigenpairs of its
+// Laplace–Beltrami operator.
+
+#ifndef CGAL_HEAT_KERNEL_DIFFUSION_DISTANCE_3_H
+#define CGAL_HEAT_KERNEL_DIFFUSION_DISTANCE_3_H
+
+#include <CGAL/Mesh_sequence_compression/exceptions.h>
+#include <CGAL/Mesh_sequence_compression/parameters.h>
+#include <CGAL/Mesh_sequence_compression/internal/laplace_beltrami.h>
+#include <CGAL/Mesh_sequence_compression/internal/laplace_beltrami_spectrum.h>
+#include <CGAL/Mesh_sequence_compression/internal/vertex_components.h>
+
+#include <CGAL/Default.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/property_map.h>
+
+#include <Eigen/Core>
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+
+/// \ingroup PkgMeshSequenceCompressionRef
+///
+/// Computes, once, the smallest eigenpairs of the Laplace–Beltrami operator of a triangle mesh
+/// and answers heat-kernel and diffusion-distance queries from them.
+///
+/// The operator is the cotangent stiffness matrix \f$L\f$ with the lumped mass matrix
+/// \f$M\f$ (one third of the incident triangle areas on the diagonal); the eigenpairs solve
+/// \f$L\phi_i = \lambda_i M \phi_i\f$ with \f$\phi_i^\top M \phi_j = \delta_{ij}\f$ and
+/// \f$0 = \lambda_0 \le \lambda_1 \le \dots\f$ (Neumann condition on open boundaries). With the
+/// \f$N\f$ computed pairs and the diffusion time \f$t\f$:
+/// - heat kernel \f$k_t(u,v) = \sum_{i<N} e^{-\lambda_i t}\phi_i(u)\phi_i(v)\f$;
+/// - squared diffusion distance \f$d_t^2(u,v) = \sum_{i<N} e^{-2\lambda_i t}(\phi_i(u)-\phi_i(v))^2\f$
+///   (the constant modes contribute nothing);
+/// - diffusion eccentricity \f$E_t(u) = \frac{1}{A_c}\sum_{v \in c} a_v\, d_t^2(u,v)\f$, the
+///   area-weighted mean of \f$d_t^2\f$ from \f$u\f$ over its connected component \f$c\f$ of area
+///   \f$A_c\f$, computed in \f$O(N)\f$ per vertex as
+///   \f$\sum_{i \in c,\ \lambda_i\ne 0} e^{-2\lambda_i t}(\phi_i(u)^2 + 1/A_c)\f$.
+///
+/// <b>Connected components.</b> The operator is block diagonal; each component is solved on its
+/// own (densely when it has at most 400 vertices, by Spectra's shift-invert Lanczos otherwise)
+/// and its constant mode \f$1/\sqrt{A_c}\f$ is set exactly, so \f$\lambda = 0\f$ has the
+/// multiplicity of the number of components. The eigenpairs kept are the \f$N\f$ smallest of
+/// the whole mesh. Vertices of different components are at distance \f$+\infty\f$, and their
+/// heat kernel is 0.
+///
+/// <b>Degenerate input.</b> The cotangent of the angle opposite edge \f$c\f$ is computed as
+/// \f$(a^2+b^2-c^2)/(4\max(A, 10^{-6}\ell_{\max}^2))\f$: it is bounded by \f$5\cdot 10^5\f$ on
+/// needles and caps (no NaN, no infinity), and every triangle's stiffness stays positive
+/// semi-definite (obtuse triangles keep their negative cotangents). A vertex mass is floored at
+/// \f$10^{-12}\f$ times the mean vertex mass. A vertex in no face is a connected component of
+/// its own (its floored mass as area, only its constant mode, eccentricity 0). A mesh with no
+/// vertex, a non-triangular face, a non-finite coordinate, or zero total area is rejected with
+/// `Mesh_sequence_compression::Invalid_input_error`.
+///
+/// <b>Number of eigenpairs.</b> \f$N\f$ is the requested number, raised to the number of
+/// components and lowered to the number of vertices (`number_of_eigenpairs()` tells).
+///
+/// <b>Cost.</b> One sparse \f$LDL^\top\f$ factorization per large component, reused by every
+/// Lanczos iteration; memory \f$O(V N)\f$; no dense \f$V\times V\f$ matrix except for
+/// components of at most 400 vertices.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam GeomTraits a model of `Kernel` (`Compute_squared_distance_3`, `Compute_squared_area_3`,
+///         `Compute_x_3`, ...); default: the kernel of the vertex point type
+/// \tparam VertexPointMap a readable property map from vertices to `GeomTraits::Point_3`;
+///         default: the internal vertex point map of `TriangleMesh`
+/// \tparam VertexIndexMap a readable property map from vertices to indices in
+///         `[0, num_vertices(tm))`; default: the (initialized) internal vertex index map
+template <typename TriangleMesh,
+          typename GeomTraits = Default,
+          typename VertexPointMap = Default,
+          typename VertexIndexMap = Default>
+class Heat_kernel_diffusion_distance_3
+{
+public:
+  /// vertex descriptor of the mesh
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  /// the vertex point map type
+  typedef typename Default::Get<VertexPointMap,
+            typename boost::property_map<TriangleMesh, boost::vertex_point_t>::const_type>::type Vertex_point_map;
+  /// the geometric traits type
+  typedef typename Default::Get<GeomTraits,
+            typename Kernel_traits<typename boost::property_traits<Vertex_point_map>::value_type>::Kernel>::type
+          Geom_traits;
+  /// the vertex index map type
+  typedef typename Default::Get<VertexIndexMap,
+            typename GetInitializedVertexIndexMap<TriangleMesh>::const_type>::type Vertex_index_map;
+
+  /// Computes the eigenpairs of `tm`. The object keeps no reference to `tm`.
+  ///
+  /// \param tm a triangle mesh
+  /// \param np an optional sequence of named parameters among the ones listed below
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{number_of_eigenpairs}
+  ///     \cgalParamDescription{number \f$N\f$ of eigenpairs (`Mesh_sequence_compression::parameters::number_of_eigenpairs()`)}
+  ///     \cgalParamType{`unsigned int`}
+  ///     \cgalParamDefault{100}
+  ///     \cgalParamExtra{raised to the number of connected components, lowered to the number of vertices; 0 is rejected}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{diffusion_time}
+  ///     \cgalParamDescription{diffusion time \f$t\f$ (`Mesh_sequence_compression::parameters::diffusion_time()`)}
+  ///     \cgalParamType{`double`, positive and finite}
+  ///     \cgalParamDefault{\f$1/(4\lambda_1)\f$, \f$\lambda_1\f$ the smallest non-zero eigenvalue
+  ///                       (\f$A_{\max}/(32\pi)\f$ if none was computed, \f$A_{\max}\f$ the largest component area)}
+  ///     \cgalParamExtra{Scale-aware: scaling the mesh by \f$s\f$ scales the default by \f$s^2\f$, and with
+  ///                     \f$t\f$ scaled by \f$s^2\f$, \f$d_t^2\f$, \f$k_t\f$ and \f$E_t\f$ are divided by \f$s^2\f$.}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+  ///     \cgalParamType{`VertexPointMap`}
+  ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_index_map}
+  ///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index in `[0, num_vertices(tm))`}
+  ///     \cgalParamType{`VertexIndexMap`}
+  ///     \cgalParamDefault{an automatically indexed internal map}
+  ///     \cgalParamExtra{the index of a vertex is its row in `eigenvectors()`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{geom_traits}
+  ///     \cgalParamDescription{an instance of a geometric traits class}
+  ///     \cgalParamType{`GeomTraits`}
+  ///     \cgalParamDefault{a default-constructed `GeomTraits`}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  ///
+  /// \throws Mesh_sequence_compression::Invalid_input_error on a mesh that is not usable (see above)
+  ///         or an invalid parameter
+  /// \throws Mesh_sequence_compression::Mesh_sequence_error when the eigensolver does not converge
+  template <typename NamedParameters = parameters::Default_named_parameters>
+  explicit Heat_kernel_diffusion_distance_3(const TriangleMesh& tm,
+                                            const NamedParameters& np = parameters::default_values())
+    : m_vim(get_initialized_vertex_index_map(tm, np))
+  {
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    namespace msc_np = Mesh_sequence_compression::internal_np;
+    typedef Mesh_sequence_compression::Invalid_input_error Invalid_input_error;
+
+    const Vertex_point_map vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                                  get_const_property_map(vertex_point, tm));
+    const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, internal_np::geom_traits));
+    const auto requested = choose_parameter(get_parameter(np, msc_np::number_of_eigenpairs), 100u);
+    if(!(requested >= 1))
+      throw Invalid_input_error("Heat_kernel_diffusion_distance_3: number_of_eigenpairs must be at least 1");
+
+    const std::size_t nv = static_cast<std::size_t>(num_vertices(tm));
+    if(nv == 0)
+      throw Invalid_input_error("Heat_kernel_diffusion_distance_3: the mesh has no vertex");
+    if(!CGAL::is_triangle_mesh(tm))
+      throw Invalid_input_error("Heat_kernel_diffusion_distance_3: the mesh is not a triangle mesh "
+                                "(a face has other than 3 vertices); triangulate it first");
+
+    // vertices and points by index
+    m_vertices.resize(nv);
+    std::vector<char> seen(nv, 0);
+    std::vector<typename Geom_traits::Point_3> points(nv);
+    typename Geom_traits::Compute_x_3 x = gt.compute_x_3_object();
+    typename Geom_traits::Compute_y_3 y = gt.compute_y_3_object();
+    typename Geom_traits::Compute_z_3 z = gt.compute_z_3_object();
+    for(vertex_descriptor v : vertices(tm))
+    {
+      const std::size_t i = static_cast<std::size_t>(get(m_vim, v));
+      if(i >= nv || seen[i])
+        throw Invalid_input_error("Heat_kernel_diffusion_distance_3: the vertex index map is not a bijection onto [0, "
+                                  + std::to_string(nv) + ")");
+      seen[i] = 1;
+      m_vertices[i] = v;
+      points[i] = get(vpm, v);
+      if(!std::isfinite(CGAL::to_double(x(points[i]))) || !std::isfinite(CGAL::to_double(y(points[i])))
+         || !std::isfinite(CGAL::to_double(z(points[i]))))
+        throw Invalid_input_error("Heat_kernel_diffusion_distance_3: vertex " + std::to_string(i)
+                                  + " has a non-finite coordinate");
+    }
+
+    std::vector<std::array<std::size_t, 3> > triangles;
+    triangles.reserve(static_cast<std::size_t>(num_faces(tm)));
+    for(typename boost::graph_traits<TriangleMesh>::face_descriptor f : faces(tm))
+    {
+      std::array<std::size_t, 3> t;
+      int k = 0;
+      for(vertex_descriptor v : vertices_around_face(halfedge(f, tm), tm))
+        t[static_cast<std::size_t>(k++)] = static_cast<std::size_t>(get(m_vim, v));
+      triangles.push_back(t);
+    }
+
+    initialize(points, triangles, gt, static_cast<std::size_t>(requested));
+
+    if(parameters::is_default_parameter<NamedParameters, msc_np::diffusion_time_t>::value)
+      m_time = default_diffusion_time();
+    else
+      set_diffusion_time(static_cast<double>(choose_parameter(get_parameter(np, msc_np::diffusion_time), 0.)));
+    update_eccentricities();
+  }
+
+  /// number of vertices of the mesh
+  std::size_t number_of_vertices() const { return m_vertices.size(); }
+  /// number \f$N\f$ of eigenpairs actually computed (after any raise or reduction)
+  std::size_t number_of_eigenpairs() const { return m_spectrum.eigenvalues.size(); }
+  /// the \f$N\f$ eigenvalues in ascending order; one exact 0 per connected component
+  const std::vector<double>& eigenvalues() const { return m_spectrum.eigenvalues; }
+  /// the \f$V \times N\f$ matrix whose column \f$i\f$ is \f$\phi_i\f$ (rows by vertex index), M-orthonormal
+  const Eigen::MatrixXd& eigenvectors() const { return m_spectrum.eigenvectors; }
+  /// the connected component on which eigenvector `i` lives (it is zero elsewhere)
+  std::size_t eigenpair_component(std::size_t i) const { return m_spectrum.eigenpair_component[i]; }
+
+  /// the diffusion time \f$t\f$
+  double diffusion_time() const { return m_time; }
+  /// the default diffusion time of this mesh (see the named parameter `diffusion_time`)
+  double default_diffusion_time() const
+  {
+    for(std::size_t i = 0; i < m_spectrum.eigenvalues.size(); ++i)
+      if(!m_spectrum.eigenpair_is_constant[i] && m_spectrum.eigenvalues[i] > 0.)
+        return 0.25 / m_spectrum.eigenvalues[i];
+    const double a_max = *std::max_element(m_spectrum.component_area.begin(), m_spectrum.component_area.end());
+    return a_max / (32. * 3.14159265358979323846);
+  }
+  /// sets the diffusion time without recomputing the eigenpairs (the eccentricities are
+  /// updated, \f$O(VN)\f$).
+  /// \throws Mesh_sequence_compression::Invalid_input_error unless `t` is positive and finite
+  void set_diffusion_time(double t)
+  {
+    if(!(t > 0.) || !std::isfinite(t))
+      throw Mesh_sequence_compression::Invalid_input_error(
+        "Heat_kernel_diffusion_distance_3: the diffusion time must be positive and finite");
+    m_time = t;
+    update_eccentricities();
+  }
+
+  /// the index of `v` (its row in `eigenvectors()`)
+  std::size_t vertex_index(vertex_descriptor v) const { return static_cast<std::size_t>(get(m_vim, v)); }
+  /// the vertex of index `i`
+  vertex_descriptor vertex(std::size_t i) const { return m_vertices[i]; }
+  /// the lumped mass (area) of each vertex, by vertex index
+  const std::vector<double>& vertex_areas() const { return m_spectrum.vertex_mass; }
+  /// the total area (the sum of `vertex_areas()`)
+  double total_area() const
+  {
+    double a = 0.;
+    for(double c : m_spectrum.component_area) a += c;
+    return a;
+  }
+  /// number of (face-)connected components
+  std::size_t number_of_connected_components() const { return m_spectrum.component_area.size(); }
+  /// the component of the vertex of index `vertex_index`, in [0, number_of_connected_components())
+  std::size_t connected_component(std::size_t vertex_index) const { return m_component[vertex_index]; }
+  /// the area of component `c`
+  double component_area(std::size_t c) const { return m_spectrum.component_area[c]; }
+  /// number of triangles whose cotangents were bounded by the area floor
+  std::size_t number_of_floored_triangles() const { return m_floored; }
+
+  /// the heat kernel \f$k_t(u,v)\f$ between the vertices of indices `u` and `v`
+  double heat_kernel(std::size_t u, std::size_t v) const
+  {
+    const Eigen::MatrixXd& phi = m_spectrum.eigenvectors;
+    double k = 0.;
+    for(Eigen::Index i = 0; i < phi.cols(); ++i)
+      k += std::exp(-m_spectrum.eigenvalues[static_cast<std::size_t>(i)] * m_time)
+           * phi(static_cast<Eigen::Index>(u), i) * phi(static_cast<Eigen::Index>(v), i);
+    return k;
+  }
+  /// the heat kernel \f$k_t(u,v)\f$ (0 across components)
+  double heat_kernel(vertex_descriptor u, vertex_descriptor v) const
+  { return heat_kernel(vertex_index(u), vertex_index(v)); }
+
+  /// \f$d_t^2(u,v)\f$ between the vertices of indices `u` and `v`; \f$+\infty\f$ across components
+  double squared_distance(std::size_t u, std::size_t v) const
+  {
+    if(m_component[u] != m_component[v])
+      return std::numeric_limits<double>::infinity();
+    const Eigen::MatrixXd& phi = m_spectrum.eigenvectors;
+    double d = 0.;
+    for(Eigen::Index i = 0; i < phi.cols(); ++i)
+    {
+      const double diff = phi(static_cast<Eigen::Index>(u), i) - phi(static_cast<Eigen::Index>(v), i);
+      d += m_weights[static_cast<std::size_t>(i)] * diff * diff;
+    }
+    return d;
+  }
+  /// \f$d_t^2(u,v)\f$; \f$+\infty\f$ across components
+  double squared_distance(vertex_descriptor u, vertex_descriptor v) const
+  { return squared_distance(vertex_index(u), vertex_index(v)); }
+
+  /// \f$d_t^2\f$ from the vertex of index `source` to every vertex, by vertex index, in \f$O(VN)\f$
+  void squared_distances_from(std::size_t source, std::vector<double>& out) const
+  {
+    CGAL_precondition(source < number_of_vertices());
+    const Eigen::MatrixXd& phi = m_spectrum.eigenvectors;
+    const Eigen::Index s = static_cast<Eigen::Index>(source);
+    const std::size_t c = m_component[source];
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(phi.rows());
+    for(Eigen::Index i = 0; i < phi.cols(); ++i)
+    {
+      if(m_spectrum.eigenpair_component[static_cast<std::size_t>(i)] != c) continue; // zero on c
+      d.array() += m_weights[static_cast<std::size_t>(i)] * (phi.col(i).array() - phi(s, i)).square();
+    }
+    out.resize(number_of_vertices());
+    for(std::size_t v = 0; v < out.size(); ++v)
+      out[v] = (m_component[v] == c) ? d[static_cast<Eigen::Index>(v)] : std::numeric_limits<double>::infinity();
+  }
+
+  /// writes \f$d_t^2\f$ from `source` to every vertex `v` into `vdm`
+  /// \tparam VertexDistanceMap a writable property map from `vertex_descriptor` to `double`
+  template <typename VertexDistanceMap>
+  void squared_distances_from(vertex_descriptor source, VertexDistanceMap vdm) const
+  {
+    std::vector<double> d;
+    squared_distances_from(vertex_index(source), d);
+    for(std::size_t i = 0; i < d.size(); ++i)
+      put(vdm, m_vertices[i], d[i]);
+  }
+
+  /// the diffusion eccentricity \f$E_t\f$ of every vertex, by vertex index
+  const std::vector<double>& diffusion_eccentricities() const { return m_eccentricities; }
+  /// writes the diffusion eccentricity \f$E_t(v)\f$ of every vertex `v` into `m`
+  /// \tparam VertexScalarMap a writable property map from `vertex_descriptor` to `double`
+  template <typename VertexScalarMap>
+  void diffusion_eccentricities(VertexScalarMap m) const
+  {
+    for(std::size_t i = 0; i < m_eccentricities.size(); ++i)
+      put(m, m_vertices[i], m_eccentricities[i]);
+  }
+
+private:
+  void initialize(const std::vector<typename Geom_traits::Point_3>& points,
+                  const std::vector<std::array<std::size_t, 3> >& triangles,
+                  const Geom_traits& gt, std::size_t requested)
+  {
+    namespace msci = Mesh_sequence_compression::internal;
+    msci::Laplace_beltrami_matrices lb = msci::assemble_laplace_beltrami(points, triangles, gt);
+    m_floored = lb.number_of_floored_triangles;
+    const std::size_t nc = msci::vertex_connected_components(points.size(), triangles, m_component);
+    m_spectrum = msci::compute_laplace_beltrami_spectrum(lb.stiffness, lb.mass, m_component, nc, requested);
+  }
+
+  void update_eccentricities()
+  {
+    const std::size_t n = number_of_eigenpairs();
+    m_weights.resize(n);
+    for(std::size_t i = 0; i < n; ++i)
+      m_weights[i] = m_spectrum.eigenpair_is_constant[i] ? 0. : std::exp(-2. * m_spectrum.eigenvalues[i] * m_time);
+    const Eigen::MatrixXd& phi = m_spectrum.eigenvectors;
+    m_eccentricities.assign(number_of_vertices(), 0.);
+    // E(u) = sum over the non-constant modes of u's component of w_i (phi_i(u)^2 + 1/A_c),
+    // from sum_v a_v phi_i(v) = 0 and sum_v a_v phi_i(v)^2 = 1 on the component.
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      if(m_spectrum.eigenpair_is_constant[i]) continue;
+      const std::size_t c = m_spectrum.eigenpair_component[i];
+      const double w = m_weights[i], inv_area = 1. / m_spectrum.component_area[c];
+      const Eigen::Index col = static_cast<Eigen::Index>(i);
+      for(std::size_t v = 0; v < m_eccentricities.size(); ++v)
+        if(m_component[v] == c)
+        {
+          const double p = phi(static_cast<Eigen::Index>(v), col);
+          m_eccentricities[v] += w * (p * p + inv_area);
+        }
+    }
+  }
+
+  Vertex_index_map m_vim;
+  std::vector<vertex_descriptor> m_vertices;
+  std::vector<std::size_t> m_component;
+  Mesh_sequence_compression::internal::Laplace_beltrami_spectrum m_spectrum;
+  std::vector<double> m_weights; // e^{-2 lambda_i t}, 0 for the constant modes
+  std::vector<double> m_eccentricities;
+  std::size_t m_floored = 0;
+  double m_time = 0.;
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace Mesh_sequence_compression {
+namespace internal {
+template <typename TriangleMesh, typename NamedParameters>
+struct Diffusion_distance_for
+{
+  typedef Heat_kernel_diffusion_distance_3<
+    TriangleMesh,
+    typename GetGeomTraits<TriangleMesh, NamedParameters>::type,
+    typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type,
+    typename GetInitializedVertexIndexMap<TriangleMesh, NamedParameters>::const_type> type;
+};
+} // namespace internal
+} // namespace Mesh_sequence_compression
+/// \endcond
+
+/// \ingroup PkgMeshSequenceCompressionRef
+///
+/// Writes into `vdm` the squared diffusion distance \f$d_t^2\f$ from `source` to every vertex of
+/// `tm` (\f$+\infty\f$ in other components). One-shot form of
+/// `Heat_kernel_diffusion_distance_3::squared_distances_from()`: prefer the class to query
+/// several sources, as the eigenpairs are computed once there.
+///
+/// \tparam VertexDistanceMap a writable property map from vertices to `double`
+/// \param tm a triangle mesh
+/// \param vdm receives \f$d_t^2\f$(`source`, `v`) for every vertex `v`
+/// \param source the source vertex
+/// \param np the named parameters of the constructor of `Heat_kernel_diffusion_distance_3`
+template <typename TriangleMesh, typename VertexDistanceMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+void estimate_squared_diffusion_distances(const TriangleMesh& tm, VertexDistanceMap vdm,
+                                          typename boost::graph_traits<TriangleMesh>::vertex_descriptor source,
+                                          const NamedParameters& np = parameters::default_values())
+{
+  typename Mesh_sequence_compression::internal::Diffusion_distance_for<TriangleMesh, NamedParameters>::type
+    dd(tm, np);
+  dd.squared_distances_from(source, vdm);
+}
+
+/// \ingroup PkgMeshSequenceCompressionRef
+///
+/// Writes into `m` the diffusion eccentricity \f$E_t\f$ of every vertex of `tm` (see
+/// `Heat_kernel_diffusion_distance_3`).
+///
+/// \tparam VertexScalarMap a writable property map from vertices to `double`
+/// \param tm a triangle mesh
+/// \param m receives \f$E_t(v)\f$ for every vertex `v`
+/// \param np the named parameters of the constructor of `Heat_kernel_diffusion_distance_3`
+template <typename TriangleMesh, typename VertexScalarMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+void estimate_diffusion_eccentricities(const TriangleMesh& tm, VertexScalarMap m,
+                                       const NamedParameters& np = parameters::default_values())
+{
+  typename Mesh_sequence_compression::internal::Diffusion_distance_for<TriangleMesh, NamedParameters>::type
+    dd(tm, np);
+  dd.diffusion_eccentricities(m);
+}
+
+} // namespace CGAL
+
+#endif // CGAL_HEAT_KERNEL_DIFFUSION_DISTANCE_3_H
