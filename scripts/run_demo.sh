@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the dependencies, builds the command-line tool, makes the shipped sample (an
-# animated articulated creature) and runs the main job on it.
+# animated articulated creature) and runs the main job on it: compress, decompress, compare.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_dependencies.sh
@@ -10,4 +10,8 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DMSC_BUILD_TESTS=OFF -DMSC_BU
 cmake --build "$build" -j "$(nproc)" --target mesh_sequence_codec make_sample_sequence
 tool="$build/examples/Mesh_sequence_compression"
 "$tool/make_sample_sequence" "$build/sample"
-"$tool/mesh_sequence_codec" stats --mesh "$build/sample/creature.obj" --frames "$build/sample/creature.pc2"
+# Compress the sample at 4 bits per vertex per frame, decompress it, and measure the error.
+sample="$build/sample"
+"$tool/mesh_sequence_codec" encode --mesh "$sample/creature.obj" --frames "$sample/creature.pc2" -o "$sample/creature.msc" --bpvf 4
+"$tool/mesh_sequence_codec" decode "$sample/creature.msc" -o "$sample/creature_decoded.pc2"
+"$tool/mesh_sequence_codec" compare --mesh "$sample/creature.obj" --frames "$sample/creature.pc2" --against "$sample/creature_decoded.pc2"

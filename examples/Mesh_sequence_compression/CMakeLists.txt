@@ -17,3 +17,6 @@ msc_add_example(mesh_sequence_codec CLI11::CLI11 nlohmann_json::nlohmann_json)
 msc_add_example(make_sample_sequence)
 # Loads a mesh and writes the diffusion distance from a vertex as per-vertex colours (PLY).
 msc_add_example(diffusion_distance_example)
+# Encoding and decoding: Surface_mesh frames; Polyhedron_3 with another kernel and a caller's segmentation.
+msc_add_example(encode_decode_surface_mesh)
+msc_add_example(encode_decode_polyhedron)

@@ -5,6 +5,9 @@
 //   mesh_sequence_codec <command> --help   for a command's options.
 
 #include "mesh_sequence_codec/compare.h"
+#include "mesh_sequence_codec/decode.h"
+#include "mesh_sequence_codec/encode.h"
+#include "mesh_sequence_codec/info.h"
 #include "mesh_sequence_codec/segment.h"
 #include "mesh_sequence_codec/spectrum.h"
 #include "mesh_sequence_codec/stats.h"
@@ -25,6 +28,9 @@ const Command commands[] = {
   {"compare", &mesh_sequence_codec::run_compare, "KG error, RMSE and max error of a sequence against another"},
   {"spectrum", &mesh_sequence_codec::run_spectrum, "smallest Laplace-Beltrami eigenvalues of a mesh"},
   {"segment", &mesh_sequence_codec::run_segment, "Reeb-graph segmentation into clusters of similar motion"},
+  {"encode", &mesh_sequence_codec::run_encode, "compress a sequence at a target rate (bits per vertex per frame)"},
+  {"decode", &mesh_sequence_codec::run_decode, "decompress a stream into a PC2 cache (and the reference mesh)"},
+  {"info", &mesh_sequence_codec::run_info, "header of a compressed stream: counts, parameters, sections"},
 };
 
 int usage(std::ostream& os)

@@ -37,7 +37,7 @@ msc_add_test(test_segmentation)
 
 # The command-line tool, end to end on the shipped sample.
 if(TARGET mesh_sequence_codec AND TARGET make_sample_sequence)
-  foreach(step stats compare errors)
+  foreach(step stats compare errors codec)
     add_test(NAME cli_${step}
              COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:mesh_sequence_codec>
                      -DSAMPLE=$<TARGET_FILE:make_sample_sequence>
@@ -45,3 +45,6 @@ if(TARGET mesh_sequence_codec AND TARGET make_sample_sequence)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_test.cmake)
   endforeach()
 endif()
+msc_add_test(test_codec)
+msc_add_test(test_baselines)
+target_include_directories(test_baselines PRIVATE ${PROJECT_SOURCE_DIR}/../../benchmark/Mesh_sequence_compression)

@@ -1,0 +1,84 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The interface every rate-distortion benchmark method implements, and what the methods share:
+// the coded-point record, a timer, the connectivity cost of the package's static mesh coder.
+
+#ifndef CGAL_MESH_SEQUENCE_COMPRESSION_BENCHMARK_BASELINES_METHOD_H
+#define CGAL_MESH_SEQUENCE_COMPRESSION_BENCHMARK_BASELINES_METHOD_H
+
+#include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
+#include <CGAL/Mesh_sequence_compression/internal/Static_mesh_coder.h>
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace msc_baselines {
+
+namespace MSC = CGAL::Mesh_sequence_compression;
+
+/// One coded version of a sequence: the real byte count of what the method wrote and the
+/// sequence its decoder produced from those bytes.
+struct Coded_point
+{
+  std::string parameters;                                   ///< e.g. "bits=12"
+  double target_bpvf = std::numeric_limits<double>::quiet_NaN(); ///< NaN when the method takes no rate target
+  std::uint64_t bytes = 0;        ///< every byte written, connectivity included (see Rd_method::rate_note)
+  std::uint64_t frame0_bytes = 0; ///< the bytes a decoder needs for frame 0 (connectivity included)
+  MSC::Mesh_sequence decoded;
+  double encode_seconds = 0, decode_seconds = 0;
+};
+
+/// A method of the rate-distortion benchmark.
+class Rd_method
+{
+public:
+  virtual ~Rd_method() = default;
+  /// short name, the `method` column of the CSV.
+  virtual std::string name() const = 0;
+  /// what `Coded_point::bytes` and `frame0_bytes` count.
+  virtual std::string rate_note() const = 0;
+  /// false, with the reason in `why`, when the method cannot run (library missing, ...).
+  virtual bool available(std::string& why) const { (void)why; return true; }
+  /// true when the sweep covers several parameters and only the lower convex hull of its
+  /// (rate, KG) points is the method's curve.
+  virtual bool sweep_is_multidimensional() const { return false; }
+  /// codes `seq` at each point of the method's rate sweep, calling `emit` once per point.
+  virtual void sweep(const MSC::Mesh_sequence& seq, const std::function<void(Coded_point&)>& emit) = 0;
+};
+
+/// \cond SKIP_IN_MANUAL
+class Stopwatch
+{
+public:
+  Stopwatch() : t0_(std::chrono::steady_clock::now()) {}
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+private:
+  std::chrono::steady_clock::time_point t0_;
+};
+
+/// Bytes the package's static mesh coder spends on everything but the geometry of frame 0:
+/// header, connectivity, vertex order and face order. Added to the rate of the methods that
+/// code positions only (grid, PCA), so that every rate includes the connectivity.
+inline std::uint64_t static_coder_connectivity_bytes(const MSC::Mesh_sequence& seq)
+{
+  const MSC::internal::Static_mesh_encoding e =
+    MSC::internal::encode_static_mesh(seq.frame(0), seq.number_of_vertices(), seq.triangles(), 12u);
+  return std::uint64_t(e.statistics.total() - e.statistics.geometry);
+}
+
+/// Global bounding box over every frame of `seq`.
+inline MSC::internal::Quantization_grid global_grid(const MSC::Mesh_sequence& seq, unsigned bits, bool cubic = false)
+{
+  return MSC::internal::Quantization_grid::bounding(seq.coordinates().data(),
+                                                    seq.number_of_vertices() * seq.number_of_frames(), bits, cubic);
+}
+/// \endcond
+
+} // namespace msc_baselines
+
+#endif // CGAL_MESH_SEQUENCE_COMPRESSION_BENCHMARK_BASELINES_METHOD_H

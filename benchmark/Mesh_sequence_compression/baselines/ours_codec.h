@@ -1,0 +1,105 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The package's own codec (Mesh_sequence_encoder / Mesh_sequence_decoder) as a benchmark
+// method, swept over target rates. The segmentation does not depend on the rate: it runs once
+// per sequence (timed) and is given to every encode as the vertex_cluster_map; its time is
+// added to every point's encode time, as a real encode would run it.
+
+#ifndef CGAL_MESH_SEQUENCE_COMPRESSION_BENCHMARK_BASELINES_OURS_CODEC_H
+#define CGAL_MESH_SEQUENCE_COMPRESSION_BENCHMARK_BASELINES_OURS_CODEC_H
+
+#include "method.h"
+
+#if __has_include(<CGAL/Mesh_sequence_encoder.h>) && __has_include(<CGAL/Mesh_sequence_decoder.h>)
+#define MSC_BENCHMARK_HAVE_OURS 1
+#include <CGAL/Mesh_sequence_decoder.h>
+#include <CGAL/Mesh_sequence_encoder.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <boost/property_map/function_property_map.hpp>
+#endif
+
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace msc_baselines {
+
+class Ours_method : public Rd_method
+{
+public:
+  explicit Ours_method(std::vector<double> targets = {0.5, 0.75, 1, 1.5, 2, 3, 4, 6, 8}, unsigned clusters = 30)
+    : targets_(std::move(targets)), clusters_(clusters) {}
+  std::string name() const override { return "ours"; }
+  std::string rate_note() const override
+  {
+    return "the whole Mesh_sequence_encoder stream (header, reference mesh, key vector, transforms, weights, residuals); "
+           "frame0 = header + reference_mesh section";
+  }
+  bool available(std::string& why) const override
+  {
+#ifdef MSC_BENCHMARK_HAVE_OURS
+    (void)why;
+    return true;
+#else
+    why = "CGAL/Mesh_sequence_encoder.h or CGAL/Mesh_sequence_decoder.h is not in the tree yet";
+    return false;
+#endif
+  }
+  void sweep(const MSC::Mesh_sequence& seq, const std::function<void(Coded_point&)>& emit) override
+  {
+#ifdef MSC_BENCHMARK_HAVE_OURS
+    typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+    typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+    Mesh sm;
+    std::vector<Mesh::Vertex_index> vs;
+    for(std::size_t v = 0; v < seq.number_of_vertices(); ++v) vs.push_back(sm.add_vertex(seq.point<K::Point_3>(0, v)));
+    for(const auto& t : seq.triangles())
+      if(sm.add_face(vs[t[0]], vs[t[1]], vs[t[2]]) == Mesh::null_face())
+        throw MSC::Invalid_input_error("ours: the reference mesh is not a manifold Surface_mesh");
+    Stopwatch ts;
+    const std::vector<std::uint32_t> clusters = MSC::internal::segment_for_encoding(
+      sm, seq, MSC::parameters::number_of_clusters(clusters_));
+    const double segmentation_seconds = ts.seconds();
+    const auto cluster_map = boost::make_function_property_map<Mesh::Vertex_index>(
+      [&clusters](Mesh::Vertex_index v) { return clusters[std::size_t(v)]; });
+    for(double target : targets_) {
+      Coded_point p;
+      p.parameters = "target_bpvf=" + std::to_string(target) + ";clusters=" + std::to_string(clusters_);
+      p.target_bpvf = target;
+      std::ostringstream os;
+      CGAL::Mesh_sequence_encoder<Mesh>::Statistics stats;
+      Stopwatch te;
+      try {
+        CGAL::Mesh_sequence_encoder<Mesh> encoder(
+          sm, MSC::parameters::target_bpvf(target, MSC::parameters::vertex_cluster_map(cluster_map)));
+        stats = encoder.encode(seq, os);
+      } catch(const MSC::Invalid_input_error& e) {
+        std::cerr << "ours: target " << target << " bpvf skipped: " << e.what() << std::endl;
+        continue;
+      }
+      p.encode_seconds = segmentation_seconds + te.seconds();
+      const std::string bytes = os.str();
+      Stopwatch td;
+      CGAL::Mesh_sequence_decoder decoder(std::vector<std::uint8_t>(bytes.begin(), bytes.end()));
+      p.decoded = decoder.decode();
+      p.decode_seconds = td.seconds();
+      p.bytes = bytes.size();
+      for(const auto& s : stats.section_bytes)
+        if(s.first == "header" || s.first == "reference_mesh") p.frame0_bytes += s.second;
+      emit(p);
+    }
+#else
+    (void)seq; (void)emit;
+#endif
+  }
+private:
+  std::vector<double> targets_;
+  unsigned clusters_;
+};
+
+} // namespace msc_baselines
+
+#endif // CGAL_MESH_SEQUENCE_COMPRESSION_BENCHMARK_BASELINES_OURS_CODEC_H

@@ -1,0 +1,164 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Rate-distortion, speed and rate-control figures of Mesh_sequence_encoder / _decoder.
+//
+//   benchmark_codec [--data DIR] [--sequences cow,dance,...] [--rates 4,6,8] [--clusters K]
+//                   [--rmse] [--sample]
+//
+// For each sequence (the shared data under DIR, default $MESH_SEQUENCE_DATA_DIR or
+// MSC_DATA_DIR; with --sample the shipped sample too) and each target rate: the achieved
+// rate (with and without frame 0), its deviation from the target, the KG error and RMSE of
+// the decoded sequence (computed here from the decoder's output), the encode time per stage,
+// and the decode throughput in vertex-frames per second on one core. With --rmse, the
+// per-frame RMSE too.
+
+#include "sample_sequence.h"
+
+#include <CGAL/Mesh_sequence_decoder.h>
+#include <CGAL/Mesh_sequence_encoder.h>
+#include <CGAL/Mesh_sequence_compression/IO/mesh_sequence_io.h>
+#include <CGAL/Mesh_sequence_compression/metrics.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace MSC = CGAL::Mesh_sequence_compression;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Surface_mesh;
+
+namespace {
+
+struct Sequence_files { std::string name, obj; std::vector<std::string> pc2; };
+
+std::vector<std::string> split(const std::string& s)
+{
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while(std::getline(ss, item, ',')) if(!item.empty()) out.push_back(item);
+  return out;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+void run(const std::string& name, const Surface_mesh& sm, const MSC::Mesh_sequence& seq, const std::vector<double>& rates,
+         unsigned clusters, bool per_frame)
+{
+  const std::size_t V = seq.number_of_vertices(), F = seq.number_of_frames();
+  std::cout << "== " << name << ": " << V << " vertices, " << F << " frames, K = " << clusters << std::endl;
+  // The segmentation does not depend on the rate: run it once (it is timed in the first encode).
+  std::vector<std::uint32_t> clusters_of;
+  for(std::size_t r = 0; r < rates.size(); ++r) {
+    std::ostringstream os;
+    MSC::Mesh_sequence_encoding_statistics s;
+    try {
+      if(r == 0) {
+        CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+          sm, MSC::parameters::target_bpvf(rates[r], MSC::parameters::number_of_clusters(clusters)));
+        s = encoder.encode(seq, os);
+      } else {
+        // Surface_mesh vertex indices convert to std::size_t: a vector-backed map works.
+        CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+          sm, MSC::parameters::target_bpvf(rates[r], MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters_of))));
+        s = encoder.encode(seq, os);
+      }
+    } catch(const MSC::Invalid_input_error& e) {
+      std::cout << "target " << rates[r] << ": " << e.what() << std::endl;
+      continue;
+    }
+    const std::string bytes = os.str();
+    std::istringstream is(bytes);
+    CGAL::Mesh_sequence_decoder decoder(is);
+    if(r == 0) clusters_of = decoder.key_vector();
+    decoder.decode_frames(0, 1); // side information decoded once, outside the timing
+    const auto t0 = std::chrono::steady_clock::now();
+    const MSC::Mesh_sequence decoded = decoder.decode();
+    const double decode_seconds = seconds_since(t0);
+    const double kg = MSC::kg_error(seq, decoded);
+    const std::vector<double> rmse = MSC::rmse_per_frame(seq, decoded);
+    double rmin = rmse[1], rmax = rmse[1];
+    for(std::size_t f = 1; f < F; ++f) { rmin = std::min(rmin, rmse[f]); rmax = std::max(rmax, rmse[f]); }
+    std::cout << std::setprecision(4) << "target " << rates[r] << " bpvf: " << s.bpvf << " bpvf ("
+              << std::showpos << 100 * (s.bpvf / rates[r] - 1) << std::noshowpos << " %), without frame 0 "
+              << s.bpvf_without_frame0 << ", min " << s.minimum_bpvf << ", KG " << kg << " %, RMSE frames 1.. ["
+              << rmin << ", " << rmax << "], relative RMSE " << MSC::rmse(seq, decoded) / MSC::bounding_box_diagonal(seq)
+              << ", K " << s.number_of_clusters << ", steps " << s.residual_steps[0] << " " << s.residual_steps[1] << " "
+              << s.residual_steps[2] << ", " << s.rate_control_iterations << " codings" << std::endl;
+    std::cout << "  sections:";
+    for(const auto& p : s.section_bytes) std::cout << " " << p.first << " " << p.second;
+    std::cout << " (reference " << s.reference_bits_per_vertex << " bits/vertex)" << std::endl;
+    std::cout << "  encode " << s.total_seconds << " s:";
+    for(const auto& p : s.seconds) std::cout << " " << p.first << " " << p.second;
+    std::cout << std::endl;
+    std::cout << "  decode " << decode_seconds << " s: " << double(V) * double(F) / decode_seconds / 1e6
+              << " M vertex-frames/s" << std::endl;
+    if(per_frame) {
+      std::cout << "  rmse per frame:";
+      for(double x : rmse) std::cout << " " << x;
+      std::cout << std::endl;
+    }
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const char* env = std::getenv("MESH_SEQUENCE_DATA_DIR");
+  std::string data = env ? env : MSC_DATA_DIR;
+  std::vector<std::string> names = {"cow", "dance", "chicken_crossing", "horse_gallop", "samba"};
+  std::vector<double> rates = {4, 6, 8};
+  unsigned clusters = 30;
+  bool per_frame = false, with_sample = false;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if(a == "--data" && i + 1 < argc) data = argv[++i];
+    else if(a == "--sequences" && i + 1 < argc) names = split(argv[++i]);
+    else if(a == "--rates" && i + 1 < argc) { rates.clear(); for(const auto& r : split(argv[++i])) rates.push_back(std::stod(r)); }
+    else if(a == "--clusters" && i + 1 < argc) clusters = unsigned(std::stoul(argv[++i]));
+    else if(a == "--rmse") per_frame = true;
+    else if(a == "--sample") with_sample = true;
+    else { std::cerr << "unknown argument " << a << std::endl; return 2; }
+  }
+  try {
+    if(with_sample) {
+      const MSC::Mesh_sequence seq = MSC::examples::make_sample_sequence(4, 120);
+      Surface_mesh sm;
+      std::vector<Surface_mesh::Vertex_index> vs;
+      for(std::size_t v = 0; v < seq.number_of_vertices(); ++v) vs.push_back(sm.add_vertex(seq.point<K::Point_3>(0, v)));
+      for(const auto& t : seq.triangles()) sm.add_face(vs[t[0]], vs[t[1]], vs[t[2]]);
+      run("sample", sm, seq, rates, clusters, per_frame);
+    }
+    if(!std::filesystem::is_directory(data)) {
+      std::cout << "shared data not found at " << data << " (set MESH_SEQUENCE_DATA_DIR); skipped" << std::endl;
+      return 0;
+    }
+    for(const std::string& name : names) {
+      Sequence_files files{name, data + "/" + name + "/" + name + "_frame0000.obj", {}};
+      if(name == "dance") files.pc2 = {data + "/dance/dance_part1.pc2", data + "/dance/dance_part2.pc2"};
+      else files.pc2 = {data + "/" + name + "/" + name + ".pc2"};
+      if(!std::filesystem::exists(files.obj)) { std::cout << name << ": not found, skipped" << std::endl; continue; }
+      Surface_mesh sm;
+      MSC::IO::read_reference_mesh(files.obj, sm);
+      const MSC::Mesh_sequence seq = MSC::IO::read_mesh_sequence(files.obj, files.pc2);
+      run(name, sm, seq, rates, clusters, per_frame);
+    }
+  } catch(const std::exception& e) {
+    std::cerr << "benchmark_codec: " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,253 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Rate-distortion benchmark of the package's codec against baseline codecs.
+//
+//   rd_benchmark --data DIR [--sequence NAME ...] [--method NAME ...] --csv OUT.csv [--all-points]
+//
+// DIR holds a folder per sequence with an OBJ (frame 0, connectivity) and PC2 parts (every
+// frame; several parts are concatenated in sorted name order); default $MESH_SEQUENCE_DATA_DIR
+// or the compiled MSC_DATA_DIR. For each sequence and method the rate is swept and one CSV row
+// per point is written:
+//   sequence,method,target_bpvf,bpvf,bpvf_without_frame0,kg,rmse_relative,max_error,
+//   encode_seconds,decode_seconds,parameters
+// Every rate is the real size of what the method wrote, every error is computed here on the
+// positions its decoder returned. What each rate includes (all include the connectivity):
+//   ours               the whole stream; frame 0 = header + reference_mesh section
+//   grid_temporal      its stream + the static mesh coder's connectivity bytes
+//   pca_alexa_mueller  its stream + the static mesh coder's connectivity bytes
+//   pca_coddyac        its stream + the static mesh coder's connectivity bytes
+//   draco_per_frame    the sum of the per-frame Draco mesh streams (connectivity every frame)
+//   meshopt_delta      meshopt index buffer + one meshopt vertex buffer per frame
+// For the PCA methods (sweeps over several parameters) only the lower convex hull of the
+// (bpvf, KG) points is written, unless --all-points. Then, per sequence, the BD-rate (PCHIP of
+// log-rate against -20 log10 KG, over the shared KG range) of every method against ours and
+// against grid_temporal.
+
+#include "baselines/bd_rate.h"
+#include "baselines/draco_codec.h"
+#include "baselines/grid_temporal_codec.h"
+#include "baselines/meshopt_codec.h"
+#include "baselines/method.h"
+#include "baselines/ours_codec.h"
+#include "baselines/pca_codec.h"
+
+#include <CGAL/Mesh_sequence_compression/IO/mesh_sequence_io.h>
+#include <CGAL/Mesh_sequence_compression/metrics.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace MSC = CGAL::Mesh_sequence_compression;
+namespace fs = std::filesystem;
+using namespace msc_baselines;
+
+namespace {
+
+struct Row
+{
+  std::string sequence, method, parameters;
+  double target_bpvf, bpvf, bpvf_without_frame0, kg, rmse_relative, max_error, encode_seconds, decode_seconds;
+};
+
+struct Sequence_files { std::string name, obj; std::vector<std::string> pc2; };
+
+// A folder per sequence with one OBJ and at least one PC2 file.
+std::vector<Sequence_files> discover(const fs::path& dir)
+{
+  std::vector<Sequence_files> out;
+  std::vector<fs::path> folders;
+  for(const auto& e : fs::directory_iterator(dir)) if(e.is_directory()) folders.push_back(e.path());
+  std::sort(folders.begin(), folders.end());
+  for(const fs::path& f : folders) {
+    Sequence_files s;
+    s.name = f.filename().string();
+    std::vector<std::string> objs;
+    for(const auto& e : fs::directory_iterator(f)) {
+      if(!e.is_regular_file()) continue;
+      std::string ext = e.path().extension().string();
+      std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+      if(ext == ".obj") objs.push_back(e.path().string());
+      else if(ext == ".pc2") s.pc2.push_back(e.path().string());
+    }
+    if(objs.empty() || s.pc2.empty()) continue;
+    std::sort(objs.begin(), objs.end());
+    std::sort(s.pc2.begin(), s.pc2.end());
+    s.obj = objs.front();
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::string csv_number(double x)
+{
+  if(!std::isfinite(x)) return "";
+  std::ostringstream os;
+  os << std::setprecision(8) << x;
+  return os.str();
+}
+
+void write_csv(const std::string& path, const std::vector<Row>& rows)
+{
+  std::ofstream os(path);
+  if(!os) throw MSC::IO_error("rd_benchmark: cannot write " + path);
+  os << "sequence,method,target_bpvf,bpvf,bpvf_without_frame0,kg,rmse_relative,max_error,encode_seconds,decode_seconds,parameters\n";
+  for(const Row& r : rows)
+    os << r.sequence << ',' << r.method << ',' << csv_number(r.target_bpvf) << ',' << csv_number(r.bpvf) << ','
+       << csv_number(r.bpvf_without_frame0) << ',' << csv_number(r.kg) << ',' << csv_number(r.rmse_relative) << ','
+       << csv_number(r.max_error) << ',' << csv_number(r.encode_seconds) << ',' << csv_number(r.decode_seconds) << ','
+       << r.parameters << '\n';
+  if(!os) throw MSC::IO_error("rd_benchmark: writing " + path + " failed");
+}
+
+std::vector<Rd_sample> samples(const std::vector<Row>& rows, const std::string& seq, const std::string& method)
+{
+  std::vector<Rd_sample> out;
+  for(const Row& r : rows) if(r.sequence == seq && r.method == method) out.push_back({r.bpvf, r.kg});
+  return out;
+}
+
+void usage()
+{
+  std::cerr << "usage: rd_benchmark --data DIR [--sequence NAME ...] [--method NAME ...] --csv OUT.csv [--all-points]\n"
+               "methods: ours grid_temporal pca_alexa_mueller pca_coddyac draco_per_frame meshopt_delta\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const char* env = std::getenv("MESH_SEQUENCE_DATA_DIR");
+  std::string data = env ? env : MSC_DATA_DIR, csv;
+  std::vector<std::string> wanted_sequences, wanted_methods;
+  bool all_points = false;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc) { usage(); std::exit(2); }
+      return argv[++i];
+    };
+    if(a == "--data") data = value();
+    else if(a == "--sequence") wanted_sequences.push_back(value());
+    else if(a == "--method") wanted_methods.push_back(value());
+    else if(a == "--csv") csv = value();
+    else if(a == "--all-points") all_points = true;
+    else if(a == "--help" || a == "-h") { usage(); return 0; }
+    else { std::cerr << "rd_benchmark: unknown argument " << a << "\n"; usage(); return 2; }
+  }
+  if(csv.empty()) { std::cerr << "rd_benchmark: --csv OUT.csv is required\n"; usage(); return 2; }
+
+  auto pca_cache = std::make_shared<Pca_decomposition_cache>();
+  std::vector<std::unique_ptr<Rd_method> > methods;
+  methods.emplace_back(new Ours_method());
+  methods.emplace_back(new Grid_temporal_method());
+  methods.emplace_back(new Pca_method(Pca_variant::alexa_mueller, pca_cache));
+  methods.emplace_back(new Pca_method(Pca_variant::coddyac, pca_cache));
+  methods.emplace_back(new Draco_method());
+  methods.emplace_back(new Meshopt_method());
+  for(const std::string& m : wanted_methods)
+    if(std::none_of(methods.begin(), methods.end(), [&](const auto& x) { return x->name() == m; })) {
+      std::cerr << "rd_benchmark: unknown method " << m << "\n"; usage(); return 2;
+    }
+  std::vector<Rd_method*> selected;
+  for(const auto& m : methods) {
+    if(!wanted_methods.empty() && std::find(wanted_methods.begin(), wanted_methods.end(), m->name()) == wanted_methods.end())
+      continue;
+    std::string why;
+    if(!m->available(why)) { std::cout << "method " << m->name() << " skipped: " << why << std::endl; continue; }
+    std::cout << "method " << m->name() << ": rate = " << m->rate_note() << std::endl;
+    selected.push_back(m.get());
+  }
+
+  try {
+    if(!fs::is_directory(data)) {
+      std::cerr << "rd_benchmark: data folder " << data << " not found (--data DIR or MESH_SEQUENCE_DATA_DIR)\n";
+      return 1;
+    }
+    std::vector<Sequence_files> sequences = discover(data);
+    for(const std::string& s : wanted_sequences)
+      if(std::none_of(sequences.begin(), sequences.end(), [&](const Sequence_files& f) { return f.name == s; })) {
+        std::cerr << "rd_benchmark: no sequence " << s << " (an OBJ and PC2 files) in " << data << "\n";
+        return 1;
+      }
+    std::vector<Row> rows;
+    std::vector<std::string> done;
+    for(const Sequence_files& files : sequences) {
+      if(!wanted_sequences.empty() && std::find(wanted_sequences.begin(), wanted_sequences.end(), files.name) == wanted_sequences.end())
+        continue;
+      const MSC::Mesh_sequence seq = MSC::IO::read_mesh_sequence(files.obj, files.pc2);
+      const std::size_t V = seq.number_of_vertices(), F = seq.number_of_frames();
+      const double diag = MSC::bounding_box_diagonal(seq, 0);
+      std::cout << "== " << files.name << ": " << V << " vertices, " << F << " frames" << std::endl;
+      for(Rd_method* m : selected) {
+        std::vector<Row> points;
+        Stopwatch sw;
+        m->sweep(seq, [&](Coded_point& p) {
+          Row r;
+          r.sequence = files.name; r.method = m->name(); r.parameters = p.parameters;
+          r.target_bpvf = p.target_bpvf;
+          r.bpvf = MSC::bpvf(8 * p.bytes, V, F);
+          r.bpvf_without_frame0 = F > 1 ? MSC::bpvf_without_frame0(8 * p.bytes, 8 * p.frame0_bytes, V, F)
+                                        : std::numeric_limits<double>::quiet_NaN();
+          r.kg = MSC::kg_error(seq, p.decoded);
+          r.rmse_relative = MSC::rmse(seq, p.decoded) / diag;
+          r.max_error = MSC::max_vertex_error(seq, p.decoded);
+          r.encode_seconds = p.encode_seconds; r.decode_seconds = p.decode_seconds;
+          points.push_back(r);
+        });
+        std::size_t kept = points.size();
+        if(m->sweep_is_multidimensional() && !all_points) {
+          std::vector<Rd_sample> s;
+          for(const Row& r : points) s.push_back({r.bpvf, r.kg});
+          const std::vector<std::size_t> hull = lower_convex_hull(s);
+          std::vector<Row> h;
+          for(std::size_t i : hull) h.push_back(points[i]);
+          points.swap(h);
+          kept = points.size();
+        }
+        std::cout << "  " << std::left << std::setw(18) << m->name() << std::right << kept << " points in "
+                  << std::fixed << std::setprecision(1) << sw.seconds() << " s" << std::defaultfloat << std::endl;
+        for(const Row& r : points)
+          std::cout << "    " << std::left << std::setw(44) << r.parameters << std::right << std::setprecision(4)
+                    << " bpvf " << std::setw(8) << r.bpvf << "  w/o f0 " << std::setw(8) << r.bpvf_without_frame0
+                    << "  KG " << std::setw(9) << r.kg << "  rel.RMSE " << std::setw(10) << r.rmse_relative
+                    << "  dec " << std::setw(8) << r.decode_seconds << " s" << std::endl;
+        rows.insert(rows.end(), points.begin(), points.end());
+        write_csv(csv, rows); // after every method, so partial runs leave their results
+      }
+      done.push_back(files.name);
+    }
+    // BD-rates
+    for(const std::string& ref : {std::string("ours"), std::string("grid_temporal")}) {
+      if(std::none_of(selected.begin(), selected.end(), [&](Rd_method* m) { return m->name() == ref; })) continue;
+      std::cout << "\nBD-rate against " << ref << " (PCHIP, log-rate vs -20 log10 KG, shared KG range; negative = less rate)\n";
+      for(const std::string& s : done) {
+        const std::vector<Rd_sample> r = samples(rows, s, ref);
+        for(Rd_method* m : selected) {
+          if(m->name() == ref) continue;
+          const Bd_rate_result b = bd_rate(r, samples(rows, s, m->name()));
+          std::cout << "  " << std::left << std::setw(18) << s << std::setw(18) << m->name() << std::right;
+          if(std::isfinite(b.percent))
+            std::cout << std::setprecision(4) << std::setw(9) << b.percent << " %   over KG [" << b.kg_low << ", "
+                      << b.kg_high << "]\n";
+          else std::cout << "     n/a   (no shared KG range)\n";
+        }
+      }
+    }
+    std::cout << "\nCSV: " << csv << " (" << rows.size() << " rows)" << std::endl;
+  } catch(const std::exception& e) {
+    std::cerr << "rd_benchmark: " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}

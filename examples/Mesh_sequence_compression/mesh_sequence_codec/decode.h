@@ -1,0 +1,78 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// mesh_sequence_codec decode IN -o OUT.pc2 [--mesh-out REF.obj] [--first N --last M] [--json]
+// Decompresses a stream into a PC2 cache (and the reference mesh).
+
+#ifndef MESH_SEQUENCE_CODEC_DECODE_H
+#define MESH_SEQUENCE_CODEC_DECODE_H
+
+#include "common.h"
+
+#include <CGAL/Mesh_sequence_decoder.h>
+
+#include <fstream>
+
+namespace mesh_sequence_codec {
+
+/// Opens a compressed file for the decoder, with the usual errors.
+inline CGAL::Mesh_sequence_decoder open_compressed(const std::string& input)
+{
+  std::ifstream is(input, std::ios::binary);
+  if(!is) throw MSC::IO_error(input + ": cannot open the file for reading");
+  try {
+    return CGAL::Mesh_sequence_decoder(is);
+  } catch(const MSC::Corrupted_stream_error& e) {
+    throw MSC::Corrupted_stream_error(input + ": " + e.what());
+  }
+}
+
+inline int run_decode(int argc, char** argv)
+{
+  CLI::App app("Decompresses a stream of mesh_sequence_codec encode", "mesh_sequence_codec decode");
+  std::string input, output, mesh_out;
+  std::size_t first = 0, last = 0;
+  bool as_json = false;
+  app.add_option("input", input, "the compressed file")->required();
+  app.add_option("-o,--output", output, "the PC2 file to write (all frames, or --first..--last)")->required();
+  app.add_option("--mesh-out", mesh_out, "also write the reference mesh (connectivity and frame 0) as OBJ");
+  app.add_option("--first", first, "first frame to decode (default 0)");
+  app.add_option("--last", last, "one past the last frame to decode (default: the number of frames)");
+  app.add_flag("--json", as_json, "print one JSON object");
+  return guarded(app, argc, argv, [&]() {
+    const Stopwatch clock;
+    const CGAL::Mesh_sequence_decoder decoder = open_compressed(input);
+    const std::size_t end = last == 0 ? decoder.number_of_frames() : last;
+    MSC::Mesh_sequence seq;
+    try {
+      seq = decoder.decode_frames(first, end);
+    } catch(const MSC::Corrupted_stream_error& e) {
+      throw MSC::Corrupted_stream_error(input + ": " + e.what());
+    }
+    const double decode_seconds = clock.seconds();
+    MSC::IO::write_PC2(output, seq, float(first));
+    if(!mesh_out.empty()) {
+      MSC::Mesh_sequence reference = first == 0 ? MSC::Mesh_sequence() : decoder.decode_frames(0, 1);
+      MSC::IO::write_OBJ(mesh_out, first == 0 ? seq : reference, 0);
+    }
+    json out;
+    out["input"] = input;
+    out["output"] = output;
+    out["vertices"] = seq.number_of_vertices();
+    out["frames"] = seq.number_of_frames();
+    out["first_frame"] = first;
+    out["bytes"] = decoder.size_in_bytes();
+    out["bpvf"] = decoder.bpvf();
+    out["decode_seconds"] = decode_seconds;
+    out["seconds"] = clock.seconds();
+    if(as_json) std::cout << out.dump() << std::endl;
+    else
+      std::cout << "wrote " << output << ": " << seq.number_of_frames() << " frames of " << seq.number_of_vertices()
+                << " vertices (decoded in " << decode_seconds << " s)" << std::endl;
+    return 0;
+  });
+}
+
+} // namespace mesh_sequence_codec
+
+#endif // MESH_SEQUENCE_CODEC_DECODE_H

@@ -1,0 +1,113 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// mesh_sequence_codec encode --mesh REF --frames A.pc2 [A2.pc2 ...] -o OUT --bpvf R [--clusters K] [--json]
+// Compresses a sequence at a target rate.
+
+#ifndef MESH_SEQUENCE_CODEC_ENCODE_H
+#define MESH_SEQUENCE_CODEC_ENCODE_H
+
+#include "common.h"
+
+#include <CGAL/Mesh_sequence_encoder.h>
+#include <CGAL/Mesh_sequence_compression/internal/atomic_file.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <sstream>
+
+namespace mesh_sequence_codec {
+
+inline int run_encode(int argc, char** argv)
+{
+  typedef CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3> Mesh;
+  CLI::App app("Compresses an animated mesh at a target rate", "mesh_sequence_codec encode");
+  std::string mesh, output;
+  std::vector<std::string> frames;
+  double rate = 0;
+  unsigned clusters = 30, reference_bits = 12, side_bits = 12;
+  bool as_json = false;
+  app.add_option("--mesh", mesh, "reference mesh (OBJ/OFF/PLY): connectivity and vertex order")->required();
+  app.add_option("--frames", frames, "the frames, frame 0 first: PC2 caches (concatenated) or one mesh file per frame")
+    ->required();
+  app.add_option("-o,--output", output, "the compressed file to write")->required();
+  app.add_option("--bpvf", rate, "target rate in bits per vertex per frame, every bit counted")->required();
+  app.add_option("--clusters", clusters, "number of clusters of the segmentation (default 30)");
+  app.add_option("--reference-bits", reference_bits, "quantization bits of frame 0 (default 12)");
+  app.add_option("--side-bits", side_bits, "quantization bits of transforms and weights (default 12)");
+  app.add_flag("--json", as_json, "print one JSON object");
+  return guarded(app, argc, argv, [&]() {
+    const Stopwatch clock;
+    Mesh sm;
+    MSC::IO::read_reference_mesh(mesh, sm);
+    const MSC::Mesh_sequence seq = load_sequence(mesh, frames);
+    const double load_seconds = clock.seconds();
+    const bool tty = isatty(fileno(stderr)) != 0;
+    std::function<void(const char*, double)> progress;
+    if(tty)
+      progress = [](const char* stage, double fraction) {
+        std::fprintf(stderr, "\r  encoding: %-16s %3d%%", stage, int(100 * fraction + 0.5));
+        std::fflush(stderr);
+      };
+    CGAL::Mesh_sequence_encoder<Mesh> encoder(
+      sm, MSC::parameters::target_bpvf(rate, MSC::parameters::number_of_clusters(
+        clusters, MSC::parameters::reference_quantization_bits(
+          reference_bits, MSC::parameters::side_information_quantization_bits(
+            side_bits, MSC::parameters::progress_callback(progress))))));
+    std::ostringstream os;
+    MSC::Mesh_sequence_encoding_statistics s;
+    try {
+      s = encoder.encode(seq, os);
+    } catch(...) {
+      if(tty) std::fprintf(stderr, "\n");
+      throw;
+    }
+    if(tty) std::fprintf(stderr, "\r%60s\r", "");
+    const std::string bytes = os.str();
+    MSC::internal::write_file_atomically(output, [&](std::ostream& out) { out.write(bytes.data(), std::streamsize(bytes.size())); });
+    json out;
+    out["output"] = output;
+    out["vertices"] = s.number_of_vertices;
+    out["frames"] = s.number_of_frames;
+    out["clusters"] = s.number_of_clusters;
+    out["bytes"] = s.bytes;
+    out["target_bpvf"] = s.target_bpvf;
+    out["bpvf"] = s.bpvf;
+    out["bpvf_without_frame0"] = s.bpvf_without_frame0;
+    out["minimum_bpvf"] = s.minimum_bpvf;
+    out["reference_bits_per_vertex"] = s.reference_bits_per_vertex;
+    out["kg_error"] = s.kg_error;
+    out["rmse"] = s.rmse;
+    out["residual_steps"] = {s.residual_steps[0], s.residual_steps[1], s.residual_steps[2]};
+    out["rate_control_iterations"] = s.rate_control_iterations;
+    json sections = json::object();
+    for(const auto& p : s.section_bytes) sections[p.first] = p.second;
+    out["sections"] = sections;
+    json stages = json::object();
+    for(const auto& p : s.seconds) stages[p.first] = p.second;
+    out["seconds_per_stage"] = stages;
+    out["load_seconds"] = load_seconds;
+    out["seconds"] = s.total_seconds;
+    if(as_json) {
+      std::cout << out.dump() << std::endl;
+    } else {
+      std::cout << "wrote " << output << ": " << s.bytes << " bytes, " << s.bpvf << " bpvf (target " << s.target_bpvf
+                << "; " << s.bpvf_without_frame0 << " without frame 0)\n"
+                << "KG error " << s.kg_error << " %, RMSE " << s.rmse << ", " << s.number_of_clusters << " clusters\n"
+                << "sections:";
+      for(const auto& p : s.section_bytes) std::cout << " " << p.first << " " << p.second;
+      std::cout << "\nencoded in " << s.total_seconds << " s:";
+      for(const auto& p : s.seconds) std::cout << " " << p.first << " " << p.second;
+      std::cout << std::endl;
+    }
+    return 0;
+  });
+}
+
+} // namespace mesh_sequence_codec
+
+#endif // MESH_SEQUENCE_CODEC_ENCODE_H

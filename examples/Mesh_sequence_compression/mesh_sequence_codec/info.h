@@ -1,0 +1,58 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// mesh_sequence_codec info IN [--json]
+// The header of a compressed stream: counts, parameters, sections and their sizes.
+
+#ifndef MESH_SEQUENCE_CODEC_INFO_H
+#define MESH_SEQUENCE_CODEC_INFO_H
+
+#include "common.h"
+#include "decode.h"
+
+namespace mesh_sequence_codec {
+
+inline int run_info(int argc, char** argv)
+{
+  CLI::App app("Prints the header of a compressed stream", "mesh_sequence_codec info");
+  std::string input;
+  bool as_json = false;
+  app.add_option("input", input, "the compressed file")->required();
+  app.add_flag("--json", as_json, "print one JSON object");
+  return guarded(app, argc, argv, [&]() {
+    const CGAL::Mesh_sequence_decoder d = open_compressed(input);
+    json out;
+    out["input"] = input;
+    out["bytes"] = d.size_in_bytes();
+    out["vertices"] = d.number_of_vertices();
+    out["frames"] = d.number_of_frames();
+    out["triangles"] = d.number_of_triangles();
+    out["clusters"] = d.number_of_clusters();
+    out["reference_bits"] = d.reference_quantization_bits();
+    out["side_information_bits"] = d.side_information_quantization_bits();
+    out["residual_coder"] = d.residual_coder_name();
+    out["target_bpvf"] = d.target_bpvf();
+    out["bpvf"] = d.bpvf();
+    json sections = json::object();
+    for(const auto& s : d.sections()) sections[s.name] = s.bytes;
+    out["sections"] = sections;
+    if(as_json) {
+      std::cout << out.dump() << std::endl;
+    } else {
+      std::cout << input << ": " << d.size_in_bytes() << " bytes, " << d.bpvf() << " bpvf\n"
+                << "  " << d.number_of_vertices() << " vertices, " << d.number_of_triangles() << " triangles, "
+                << d.number_of_frames() << " frames, " << d.number_of_clusters() << " clusters\n"
+                << "  quantization: reference " << d.reference_quantization_bits() << " bits, side information "
+                << d.side_information_quantization_bits() << " bits; residual coder " << d.residual_coder_name()
+                << " (id " << d.residual_coder() << "); target " << d.target_bpvf() << " bpvf\n"
+                << "  sections:\n";
+      for(const auto& s : d.sections()) std::cout << "    " << s.name << "\t" << s.bytes << " bytes\n";
+      std::cout << std::flush;
+    }
+    return 0;
+  });
+}
+
+} // namespace mesh_sequence_codec
+
+#endif // MESH_SEQUENCE_CODEC_INFO_H

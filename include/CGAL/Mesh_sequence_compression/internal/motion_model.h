@@ -1,0 +1,464 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The piecewise-affine motion model of Hachani et al. (eqs. 3-5): per-cluster, per-frame
+// affine transforms AT_i^k fitted against the decoded reference frame, per-vertex weights
+// over the vertex's own cluster and the clusters adjacent to it, their quantization and
+// entropy coding, and the prediction of a frame from the dequantized model.
+//
+// Closed loop: the encoder fits the transforms against the decoded frame 0, quantizes them,
+// fits the weights using the *dequantized* transforms, quantizes the weights, and predicts
+// with predict_frame(), the very function the decoder calls on the same dequantized values.
+//
+// Quantization (b = side-information bits). The position resolution is e = s 2^-b, s the
+// bounding-box diagonal of the decoded frame 0 (stored as a double): that of a b-bit
+// reference frame. A transform of cluster k is written about the cluster's centroid c_k in
+// the decoded frame 0, y = (I + M)(x - c_k) + c_k + d, and coded as the displacement d of the
+// centroid, step e, and the 9 entries of M, step e / r_k, r_k the RMS distance of the
+// cluster's vertices to c_k (at least e). Each entry then moves the cluster's vertices by
+// about e, whatever the cluster's size, so small clusters, whose linear part is poorly
+// determined and matters little, do not cost more bits than large ones. c_k and r_k are
+// computed from the decoded frame 0 and the key vector by the same function on both sides.
+// Transforms are coded as differences from a prediction by the previous frames (order 1:
+// q_{i-1}; order 2: 2 q_{i-1} - q_{i-2}; the encoder keeps the cheaper, the frames before
+// frame 1 being the identity, q = 0).
+// Weights: w_own = 1 - sum of the others (an affine combination), so only the weights of
+// the adjacent clusters are coded, with step 2^-(b-2). They minimise eq. 5 with a small
+// ridge pulling them to zero (that is, towards the own cluster's transform alone):
+//   min_w sum_i |D_i w - r_i|^2 + rho |w|^2,  D_i = [p_i^k - p_i^own]_k,  r_i = x_i - p_i^own,
+// rho = 1e-3 trace(G) / m. A vertex keeps weights only if the estimated residual bits
+// saved exceed the bits the weights cost; otherwise it follows its own cluster alone.
+// Degenerate clusters (one vertex, collinear, flat, empty): the transform fitted is the
+// minimum-norm *displacement* added to the identity, so what the cluster cannot determine
+// stays unmoved rather than collapsed.
+
+#ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_MOTION_MODEL_H
+#define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_MOTION_MODEL_H
+
+#include <CGAL/Mesh_sequence_compression/exceptions.h>
+#include <CGAL/Mesh_sequence_compression/internal/Range_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/affine_fit.h>
+#include <CGAL/Mesh_sequence_compression/internal/bitstream_format.h>
+#include <CGAL/Mesh_sequence_compression/internal/byte_io.h>
+#include <CGAL/Mesh_sequence_compression/internal/vertex_adjacency.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_sequence_compression {
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+constexpr std::size_t max_weight_candidates = 12;
+
+/// The clusters adjacent to each cluster (sharing a mesh edge), at most
+/// `max_weight_candidates`, those with the longest common boundary first, ties by index;
+/// then sorted by index. Both codec sides compute it from the connectivity and key vector.
+inline std::vector<std::vector<std::uint32_t> > cluster_neighbors(const Vertex_adjacency& adj,
+                                                                   const std::vector<std::uint32_t>& cluster, std::size_t K)
+{
+  std::vector<std::map<std::uint32_t, std::size_t> > count(K);
+  for(std::size_t v = 0; v < cluster.size(); ++v)
+    for(const std::uint32_t* p = adj.begin(v); p != adj.end(v); ++p)
+      if(cluster[*p] != cluster[v]) ++count[cluster[v]][cluster[*p]];
+  std::vector<std::vector<std::uint32_t> > out(K);
+  for(std::size_t k = 0; k < K; ++k) {
+    std::vector<std::pair<std::size_t, std::uint32_t> > c;
+    for(const auto& e : count[k]) c.emplace_back(e.second, e.first);
+    std::sort(c.begin(), c.end(), [](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
+    if(c.size() > max_weight_candidates) c.resize(max_weight_candidates);
+    for(const auto& e : c) out[k].push_back(e.second);
+    std::sort(out[k].begin(), out[k].end());
+  }
+  return out;
+}
+
+/// Everything the decoder knows of the motion: dequantized transforms and weights.
+struct Motion_model
+{
+  std::size_t V = 0, F = 0, K = 0;
+  unsigned bits = 12;
+  double scale = 1;                                    // bounding-box diagonal of the decoded frame 0
+  std::vector<double> cluster_centre;                  // 3 K, in the decoded frame 0
+  std::vector<double> cluster_radius;                  // K
+  std::vector<std::uint32_t> cluster;                  // V
+  std::vector<std::vector<std::uint32_t> > candidates; // K: adjacent clusters
+  std::vector<std::int32_t> q_transforms;              // F * K * 12 (frame 0: identity)
+  std::vector<double> transforms;                      // F * K * 12, world 3x4 row-major
+  std::vector<std::uint8_t> has_weights;               // V
+  std::vector<std::int32_t> q_weights;                 // for each vertex with weights: one per candidate
+  std::vector<std::uint32_t> weight_offset;            // V + 1 into q_weights
+  std::vector<double> weights;                         // dequantized, parallel to q_weights
+
+  double position_step() const { return scale * std::ldexp(1.0, -int(bits)); }
+  double weight_step() const { return std::ldexp(1.0, -int(bits) + 2); }
+
+  const double* transform(std::size_t frame, std::size_t k) const { return transforms.data() + (frame * K + k) * 12; }
+
+  /// Fills `transforms` of frame `i` from `q_transforms` (the decoder's dequantization).
+  /// Entries of a cluster: M row-major (9), then d (3).
+  void dequantize_transforms(std::size_t i)
+  {
+    const double e = position_step();
+    for(std::size_t k = 0; k < K; ++k) {
+      const std::int32_t* q = q_transforms.data() + (i * K + k) * 12;
+      double* A = transforms.data() + (i * K + k) * 12;
+      const double* c = cluster_centre.data() + 3 * k;
+      const double eL = e / cluster_radius[k];
+      for(int r = 0; r < 3; ++r) {
+        const double L0 = (r == 0 ? 1.0 : 0.0) + double(q[3 * r]) * eL;
+        const double L1 = (r == 1 ? 1.0 : 0.0) + double(q[3 * r + 1]) * eL;
+        const double L2 = (r == 2 ? 1.0 : 0.0) + double(q[3 * r + 2]) * eL;
+        const double d = double(q[9 + r]) * e;
+        // y = L (x - c) + c + d
+        const double Lc = L0 * c[0] + L1 * c[1] + L2 * c[2];
+        A[4 * r] = L0;
+        A[4 * r + 1] = L1;
+        A[4 * r + 2] = L2;
+        A[4 * r + 3] = (c[r] + d) - Lc;
+      }
+    }
+  }
+
+  void set_identity_frame0()
+  {
+    for(std::size_t j = 0; j < K * 12; ++j) q_transforms[j] = 0;
+    dequantize_transforms(0);
+  }
+
+  /// Fills `weights` from `q_weights`.
+  void dequantize_weights()
+  {
+    const double d = weight_step();
+    weights.resize(q_weights.size());
+    for(std::size_t i = 0; i < q_weights.size(); ++i) weights[i] = double(q_weights[i]) * d;
+  }
+};
+
+/// The prediction of frame `i` (3 V values into `out`) from the model and the decoded frame 0:
+/// x_v = p^own + sum_k w_k (p^k - p^own), p^k = AT_i^k x0_v. Shared by encoder and decoder.
+inline void predict_frame(const Motion_model& m, const double* frame0, std::size_t i, double* out)
+{
+  for(std::size_t v = 0; v < m.V; ++v) {
+    const double x = frame0[3 * v], y = frame0[3 * v + 1], z = frame0[3 * v + 2];
+    const std::uint32_t own = m.cluster[v];
+    const double* A = m.transform(i, own);
+    double p0 = A[0] * x + A[1] * y + A[2] * z + A[3];
+    double p1 = A[4] * x + A[5] * y + A[6] * z + A[7];
+    double p2 = A[8] * x + A[9] * y + A[10] * z + A[11];
+    if(m.has_weights[v]) {
+      const std::vector<std::uint32_t>& c = m.candidates[own];
+      const double* w = m.weights.data() + m.weight_offset[v];
+      double s0 = 0, s1 = 0, s2 = 0;
+      for(std::size_t j = 0; j < c.size(); ++j) {
+        if(w[j] == 0) continue;
+        const double* B = m.transform(i, c[j]);
+        s0 += w[j] * ((B[0] * x + B[1] * y + B[2] * z + B[3]) - p0);
+        s1 += w[j] * ((B[4] * x + B[5] * y + B[6] * z + B[7]) - p1);
+        s2 += w[j] * ((B[8] * x + B[9] * y + B[10] * z + B[11]) - p2);
+      }
+      p0 += s0;
+      p1 += s1;
+      p2 += s2;
+    }
+    out[3 * v] = p0;
+    out[3 * v + 1] = p1;
+    out[3 * v + 2] = p2;
+  }
+}
+
+/// Sets the scale of the model: the bounding-box diagonal of the decoded frame 0 (the encoder
+/// stores it; the decoder reads it).
+inline void set_scale(Motion_model& m, const double* frame0)
+{
+  double lo[3], hi[3];
+  for(int a = 0; a < 3; ++a) { lo[a] = std::numeric_limits<double>::infinity(); hi[a] = -lo[a]; }
+  for(std::size_t i = 0; i < 3 * m.V; ++i) {
+    lo[i % 3] = (std::min)(lo[i % 3], frame0[i]);
+    hi[i % 3] = (std::max)(hi[i % 3], frame0[i]);
+  }
+  double d2 = 0;
+  for(int a = 0; a < 3; ++a) d2 += (hi[a] - lo[a]) * (hi[a] - lo[a]);
+  m.scale = d2 > 0 && std::isfinite(d2) ? std::sqrt(d2) : 1.0;
+}
+
+/// Centroids and RMS radii of the clusters in the decoded frame 0 (needs scale, bits,
+/// cluster). Both codec sides call it on the same data, so they agree bit for bit.
+inline void set_cluster_geometry(Motion_model& m, const double* frame0)
+{
+  m.cluster_centre.assign(3 * m.K, 0.0);
+  m.cluster_radius.assign(m.K, 0.0);
+  std::vector<std::size_t> count(m.K, 0);
+  for(std::size_t v = 0; v < m.V; ++v) {
+    const std::uint32_t k = m.cluster[v];
+    for(int a = 0; a < 3; ++a) m.cluster_centre[3 * k + a] += frame0[3 * v + a];
+    ++count[k];
+  }
+  for(std::size_t k = 0; k < m.K; ++k)
+    for(int a = 0; a < 3; ++a) m.cluster_centre[3 * k + a] = count[k] ? m.cluster_centre[3 * k + a] / double(count[k]) : 0.0;
+  for(std::size_t v = 0; v < m.V; ++v) {
+    const std::uint32_t k = m.cluster[v];
+    for(int a = 0; a < 3; ++a) {
+      const double d = frame0[3 * v + a] - m.cluster_centre[3 * k + a];
+      m.cluster_radius[k] += d * d;
+    }
+  }
+  const double e = m.position_step();
+  for(std::size_t k = 0; k < m.K; ++k) {
+    const double r = count[k] ? std::sqrt(m.cluster_radius[k] / double(count[k])) : 0.0;
+    m.cluster_radius[k] = r > e ? r : e;
+  }
+}
+
+/// Fits (eq. 3, against the decoded frame 0) and quantizes the transforms of every frame,
+/// filling q_transforms and transforms. `frames` holds F frames of 3 V values.
+inline void fit_transforms(Motion_model& m, const double* frame0, const double* frames)
+{
+  const std::size_t V = m.V, F = m.F, K = m.K;
+  std::vector<std::vector<std::size_t> > members(K);
+  for(std::size_t v = 0; v < V; ++v) members[m.cluster[v]].push_back(v);
+  std::vector<Affine_fitter> fitters;
+  fitters.reserve(K);
+  for(std::size_t k = 0; k < K; ++k) fitters.emplace_back(frame0, members[k]);
+  m.q_transforms.assign(F * K * 12, 0);
+  m.transforms.assign(F * K * 12, 0.0);
+  m.set_identity_frame0();
+  std::vector<double> displacement(3 * V);
+  const double e = m.position_step();
+  for(std::size_t i = 1; i < F; ++i) {
+    const double* x = frames + 3 * V * i;
+    for(std::size_t j = 0; j < 3 * V; ++j) displacement[j] = x[j] - frame0[j];
+    for(std::size_t k = 0; k < K; ++k) {
+      Affine_matrix A = fitters[k].fit(displacement.data());
+      A(0, 0) += 1; A(1, 1) += 1; A(2, 2) += 1;
+      std::int32_t* q = m.q_transforms.data() + (i * K + k) * 12;
+      const double* c = m.cluster_centre.data() + 3 * k;
+      const double eL = e / m.cluster_radius[k];
+      auto round_to = [](double t) {
+        t = std::floor(t + 0.5);
+        return static_cast<std::int32_t>((std::max)(-2147483647.0, (std::min)(2147483647.0, t)));
+      };
+      for(int r = 0; r < 3; ++r) {
+        // d = A c + t - c, the displacement of the centroid
+        const double d = A(r, 0) * c[0] + A(r, 1) * c[1] + A(r, 2) * c[2] + A(r, 3) - c[r];
+        for(int j = 0; j < 3; ++j) q[3 * r + j] = round_to((A(r, j) - (r == j ? 1.0 : 0.0)) / eL);
+        q[9 + r] = round_to(d / e);
+      }
+    }
+    m.dequantize_transforms(i);
+  }
+}
+
+inline std::vector<std::uint8_t> encode_transforms_with_order(const Motion_model& m, unsigned order)
+{
+  Range_encoder enc(m.F * m.K * 12);
+  Adaptive_integer_model models[12];
+  for(std::size_t i = 1; i < m.F; ++i)
+    for(std::size_t k = 0; k < m.K; ++k)
+      for(int j = 0; j < 12; ++j) {
+        const std::int64_t a = m.q_transforms[((i - 1) * m.K + k) * 12 + j];
+        const std::int64_t b = i >= 2 ? m.q_transforms[((i - 2) * m.K + k) * 12 + j] : a;
+        const std::int64_t pred = order == 2 ? 2 * a - b : a;
+        const std::int64_t delta = std::int64_t(m.q_transforms[(i * m.K + k) * 12 + j]) - pred;
+        enc.encode_signed(models[j], static_cast<std::int32_t>((std::max)(std::int64_t(INT32_MIN + 1),
+                                                                          (std::min)(std::int64_t(INT32_MAX), delta))));
+      }
+  return enc.finish();
+}
+
+/// Codes the scale and the quantized transforms of frames 1..F-1.
+inline std::vector<std::uint8_t> encode_transforms(const Motion_model& m)
+{
+  std::vector<std::uint8_t> one = encode_transforms_with_order(m, 1);
+  std::vector<std::uint8_t> two = encode_transforms_with_order(m, 2);
+  const unsigned order = two.size() < one.size() ? 2 : 1;
+  std::vector<std::uint8_t> out;
+  Byte_writer w(out);
+  w.write_f64(m.scale);
+  w.write_u8(static_cast<std::uint8_t>(order));
+  w.write_bytes(order == 2 ? two : one);
+  return out;
+}
+
+/// Decodes the transforms into `m` (V, F, K, bits, cluster set), dequantizing every frame.
+inline void decode_transforms(Motion_model& m, const double* frame0, const std::uint8_t* data, std::size_t size)
+{
+  Byte_reader r(data, size, "compressed mesh sequence: section transforms");
+  m.scale = r.read_f64();
+  if(!std::isfinite(m.scale) || !(m.scale > 0) || !std::isfinite(m.position_step()) || !(m.position_step() > 0))
+    r.fail("invalid scale");
+  set_cluster_geometry(m, frame0);
+  const unsigned order = r.read_u8();
+  if(order != 1 && order != 2) r.fail("unknown transform predictor " + std::to_string(order));
+  check_work_bound(std::uint64_t(m.F - 1) * m.K * 12, r.remaining(), "transforms");
+  m.q_transforms.assign(m.F * m.K * 12, 0);
+  m.transforms.assign(m.F * m.K * 12, 0.0);
+  m.set_identity_frame0();
+  Range_decoder dec(data + r.position(), r.remaining());
+  Adaptive_integer_model models[12];
+  for(std::size_t i = 1; i < m.F; ++i) {
+    for(std::size_t k = 0; k < m.K; ++k)
+      for(int j = 0; j < 12; ++j) {
+        const std::int64_t a = m.q_transforms[((i - 1) * m.K + k) * 12 + j];
+        const std::int64_t b = i >= 2 ? m.q_transforms[((i - 2) * m.K + k) * 12 + j] : a;
+        const std::int64_t pred = order == 2 ? 2 * a - b : a;
+        const std::int64_t v = pred + dec.decode_signed(models[j]);
+        if(v < INT32_MIN + 1 || v > INT32_MAX) {
+          dec.check("transforms");
+          r.fail("transform entry out of range");
+        }
+        m.q_transforms[(i * m.K + k) * 12 + j] = static_cast<std::int32_t>(v);
+      }
+    m.dequantize_transforms(i);
+  }
+  dec.check("transforms");
+}
+
+/// Fits (eq. 5) and quantizes the weights with the dequantized transforms of `m`.
+/// `noise_floor` is the squared error per coordinate below which better prediction no longer
+/// saves bits (a step of the reference grid, squared).
+inline void fit_weights(Motion_model& m, const double* frame0, const double* frames, double noise_floor)
+{
+  const std::size_t V = m.V, F = m.F;
+  m.has_weights.assign(V, 0);
+  m.q_weights.clear();
+  m.weight_offset.assign(V + 1, 0);
+  const double dw = m.weight_step();
+  const double n_coords = 3.0 * double(F - 1);
+  std::vector<double> D; // (F-1) x 3 x mc
+  for(std::size_t v = 0; v < V; ++v) {
+    m.weight_offset[v] = std::uint32_t(m.q_weights.size());
+    const std::uint32_t own = m.cluster[v];
+    const std::vector<std::uint32_t>& c = m.candidates[own];
+    const std::size_t mc = c.size();
+    if(mc == 0 || F < 2) continue;
+    const double x = frame0[3 * v], y = frame0[3 * v + 1], z = frame0[3 * v + 2];
+    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(mc, mc);
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(mc);
+    double E0 = 0;
+    D.resize(3 * mc);
+    for(std::size_t i = 1; i < F; ++i) {
+      const double* A = m.transform(i, own);
+      const double po[3] = {A[0] * x + A[1] * y + A[2] * z + A[3], A[4] * x + A[5] * y + A[6] * z + A[7],
+                            A[8] * x + A[9] * y + A[10] * z + A[11]};
+      const double* X = frames + 3 * (V * i + v);
+      const double r[3] = {X[0] - po[0], X[1] - po[1], X[2] - po[2]};
+      E0 += r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+      for(std::size_t j = 0; j < mc; ++j) {
+        const double* B = m.transform(i, c[j]);
+        D[3 * j] = (B[0] * x + B[1] * y + B[2] * z + B[3]) - po[0];
+        D[3 * j + 1] = (B[4] * x + B[5] * y + B[6] * z + B[7]) - po[1];
+        D[3 * j + 2] = (B[8] * x + B[9] * y + B[10] * z + B[11]) - po[2];
+      }
+      for(std::size_t j = 0; j < mc; ++j) {
+        b[j] += D[3 * j] * r[0] + D[3 * j + 1] * r[1] + D[3 * j + 2] * r[2];
+        for(std::size_t l = j; l < mc; ++l)
+          G(j, l) += D[3 * j] * D[3 * l] + D[3 * j + 1] * D[3 * l + 1] + D[3 * j + 2] * D[3 * l + 2];
+      }
+    }
+    for(std::size_t j = 0; j < mc; ++j)
+      for(std::size_t l = 0; l < j; ++l) G(j, l) = G(l, j);
+    const double tr = G.trace();
+    if(!(tr > 0)) continue;
+    Eigen::MatrixXd Gr = G;
+    Gr.diagonal().array() += 1e-3 * tr / double(mc);
+    const Eigen::VectorXd w = Gr.ldlt().solve(b);
+    Eigen::VectorXd wq(mc);
+    std::vector<std::int32_t> q(mc);
+    double cost_bits = 1;
+    bool any = false;
+    for(std::size_t j = 0; j < mc; ++j) {
+      const double t = std::floor(w[j] / dw + 0.5);
+      q[j] = static_cast<std::int32_t>((std::max)(-1e6, (std::min)(1e6, t)));
+      wq[j] = double(q[j]) * dw;
+      any = any || q[j] != 0;
+      cost_bits += q[j] == 0 ? 0.5 : 3.0 + 2.0 * std::log2(1.0 + std::abs(double(q[j])));
+    }
+    if(!any) continue;
+    const double E1 = (std::max)(0.0, E0 - 2 * b.dot(wq) + wq.dot(G * wq));
+    const double saved_bits =
+      0.5 * n_coords * std::log2((E0 / n_coords + noise_floor) / (E1 / n_coords + noise_floor));
+    if(saved_bits <= cost_bits) continue;
+    m.has_weights[v] = 1;
+    m.q_weights.insert(m.q_weights.end(), q.begin(), q.end());
+  }
+  m.weight_offset[V] = std::uint32_t(m.q_weights.size());
+  m.dequantize_weights();
+}
+
+// Context of the "has weights" flag of vertex v: is v on a cluster boundary, and how many of
+// its earlier neighbours have weights.
+inline unsigned weight_flag_context(const Motion_model& m, const Vertex_adjacency& adj, std::size_t v)
+{
+  unsigned boundary = 0, with = 0;
+  for(const std::uint32_t* p = adj.begin(v); p != adj.end(v); ++p) {
+    if(m.cluster[*p] != m.cluster[v]) boundary = 1;
+    if(*p < v && m.has_weights[*p]) ++with;
+  }
+  return boundary * 3 + (std::min)(with, 2u);
+}
+
+inline std::vector<std::uint8_t> encode_weights(const Motion_model& m, const Vertex_adjacency& adj)
+{
+  Range_encoder enc;
+  Adaptive_bit_model flag[6];
+  Adaptive_integer_model value[2];
+  for(std::size_t v = 0; v < m.V; ++v) {
+    const std::vector<std::uint32_t>& c = m.candidates[m.cluster[v]];
+    if(c.empty()) continue;
+    enc.encode_bit(flag[weight_flag_context(m, adj, v)], m.has_weights[v]);
+    if(!m.has_weights[v]) continue;
+    for(std::size_t j = 0; j < c.size(); ++j)
+      enc.encode_signed(value[j == 0 ? 0 : 1], m.q_weights[m.weight_offset[v] + j]);
+  }
+  return enc.finish();
+}
+
+inline void decode_weights(Motion_model& m, const Vertex_adjacency& adj, const std::uint8_t* data, std::size_t size)
+{
+  std::uint64_t flags = 0; // one coded decision per vertex that has adjacent clusters
+  for(std::size_t v = 0; v < m.V; ++v) flags += m.candidates[m.cluster[v]].empty() ? 0 : 1;
+  check_work_bound(flags, size, "weights");
+  Range_decoder dec(data, size);
+  Adaptive_bit_model flag[6];
+  Adaptive_integer_model value[2];
+  m.has_weights.assign(m.V, 0);
+  m.q_weights.clear();
+  m.weight_offset.assign(m.V + 1, 0);
+  for(std::size_t v = 0; v < m.V; ++v) {
+    m.weight_offset[v] = std::uint32_t(m.q_weights.size());
+    const std::vector<std::uint32_t>& c = m.candidates[m.cluster[v]];
+    if(c.empty()) continue;
+    m.has_weights[v] = static_cast<std::uint8_t>(dec.decode_bit(flag[weight_flag_context(m, adj, v)]));
+    if(!m.has_weights[v]) continue;
+    if(dec.failed()) dec.check("weights"); // stop early on garbage instead of looping on it
+    for(std::size_t j = 0; j < c.size(); ++j) {
+      const std::int32_t q = dec.decode_signed(value[j == 0 ? 0 : 1]);
+      if(q < -(1 << 24) || q > (1 << 24)) {
+        dec.check("weights");
+        throw Corrupted_stream_error("compressed mesh sequence: section weights: weight out of range");
+      }
+      m.q_weights.push_back(q);
+    }
+  }
+  m.weight_offset[m.V] = std::uint32_t(m.q_weights.size());
+  dec.check("weights");
+  m.dequantize_weights();
+}
+
+} // namespace internal
+/// \endcond
+} // namespace Mesh_sequence_compression
+} // namespace CGAL
+
+#endif // CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_MOTION_MODEL_H

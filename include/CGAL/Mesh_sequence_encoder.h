@@ -1,0 +1,301 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The encoder of animated triangle meshes (Hachani, Ouled-Zaid and Puech, DCC 2016).
+
+#ifndef CGAL_MESH_SEQUENCE_ENCODER_H
+#define CGAL_MESH_SEQUENCE_ENCODER_H
+
+#include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
+#include <CGAL/Mesh_sequence_compression/exceptions.h>
+#include <CGAL/Mesh_sequence_compression/internal/sequence_encoder.h>
+#include <CGAL/Mesh_sequence_compression/parameters.h>
+#include <CGAL/Reeb_graph_segmentation.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <boost/graph/graph_traits.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <iterator>
+#include <ostream>
+#include <string>
+#include <thread>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+
+/// \cond SKIP_IN_MANUAL
+namespace Mesh_sequence_compression {
+namespace internal {
+
+template <typename T, typename = void>
+struct Is_point_range_range : std::false_type {};
+template <typename T>
+struct Is_point_range_range<T, std::void_t<decltype(std::begin(*std::begin(std::declval<const T&>())))> >
+  : std::true_type {};
+
+// The segmentation the encoder runs when the caller gives no vertex_cluster_map: the
+// Reeb-graph segmentation of the package, with the animation for its motion-aware refinement.
+template <typename TriangleMesh, typename NamedParameters>
+std::vector<std::uint32_t> segment_for_encoding(const TriangleMesh& tm, const Mesh_sequence& frames,
+                                                const NamedParameters& np)
+{
+  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  std::vector<std::size_t> labels(num_vertices(tm), 0);
+  CGAL::segment_by_reeb_graph(tm, boost::make_iterator_property_map(labels.begin(), vim),
+                              parameters::animation_frames(&frames, np));
+  return std::vector<std::uint32_t>(labels.begin(), labels.end());
+}
+
+} // namespace internal
+} // namespace Mesh_sequence_compression
+/// \endcond
+
+/// \ingroup PkgMeshSequenceCompressionRef
+///
+/// The encoder of animated triangle meshes of Hachani, Ouled-Zaïd and Puech (DCC 2016): a
+/// reference mesh gives the connectivity, the frames give `F` positions of each vertex;
+/// the stream holds the connectivity and frame 0 (static coder, `reference_quantization_bits`
+/// per coordinate), the key vector (vertex → cluster), per-cluster per-frame affine
+/// transforms and per-vertex weights over the vertex's own and adjacent clusters (quantized
+/// with `side_information_quantization_bits`), and the quantized prediction errors of frames
+/// 1 to `F-1`, whose quantizer steps the rate control chooses so that the *real* stream size
+/// meets `target_bpvf` (see the user manual, \ref PkgMeshSequenceCompressionCodec).
+///
+/// Vertex `i` is the vertex of index `i` in the vertex index map of the reference mesh, and
+/// stays vertex `i` after decoding. Encoding is deterministic: the same input and parameters
+/// give the same bytes.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+///
+/// \sa `Mesh_sequence_decoder`
+template <typename TriangleMesh>
+class Mesh_sequence_encoder
+{
+public:
+  /// the statistics returned by `encode()`
+  typedef Mesh_sequence_compression::Mesh_sequence_encoding_statistics Statistics;
+  /// the vertex descriptor of the mesh
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+
+  /// creates an encoder for sequences with the connectivity of `tm`. `tm` must outlive the
+  /// encoder when no `vertex_cluster_map` is given (the segmentation runs at `encode()`, when
+  /// the frames are known).
+  ///
+  /// \tparam NamedParameters a sequence of named parameters
+  /// \param tm the reference mesh
+  /// \param np optional named parameters among:
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{target_bpvf}
+  ///     \cgalParamDescription{the rate in bits per vertex per frame, every bit of the stream counted; the
+  ///                           stream lands between 3% below and 1% above it}
+  ///     \cgalParamType{`double`}
+  ///     \cgalParamDefault{6}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_clusters}
+  ///     \cgalParamDescription{the number of clusters \f$K\f$ of the segmentation}
+  ///     \cgalParamType{`unsigned int`}
+  ///     \cgalParamDefault{30}
+  ///     \cgalParamExtra{ignored when `vertex_cluster_map` is given}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_cluster_map}
+  ///     \cgalParamDescription{the cluster of each vertex, replacing the segmentation; \f$K\f$ is then its largest value plus one}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and an integer type as value,
+  ///                    in `[0, 4096)`}
+  ///     \cgalParamDefault{the Reeb-graph segmentation `CGAL::segment_by_reeb_graph()`, refined by the motion of the frames}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{reference_quantization_bits}
+  ///     \cgalParamDescription{bits per coordinate of the reference frame}
+  ///     \cgalParamType{`unsigned int` in [4, 24]}
+  ///     \cgalParamDefault{12}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{side_information_quantization_bits}
+  ///     \cgalParamDescription{precision of the affine transforms (step \f$2^{-b}\f$ in coordinates normalised by the
+  ///                           bounding-box diagonal) and of the weights (step \f$2^{2-b}\f$)}
+  ///     \cgalParamType{`unsigned int` in [4, 24]}
+  ///     \cgalParamDefault{12}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_eigenpairs}
+  ///     \cgalParamDescription{passed to the segmentation (diffusion distance)}
+  ///     \cgalParamDefault{that of `CGAL::Reeb_graph_segmentation`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{diffusion_time}
+  ///     \cgalParamDescription{passed to the segmentation (diffusion distance)}
+  ///     \cgalParamDefault{that of `CGAL::Heat_kernel_diffusion_distance_3`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{progress_callback}
+  ///     \cgalParamDescription{called as `callback(stage, fraction)` as the encoding proceeds}
+  ///     \cgalParamType{a callable convertible to `std::function<void(const char*, double)>`}
+  ///     \cgalParamDefault{none}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+  ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_index_map}
+  ///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index in
+  ///                           `[0, num_vertices(tm))`: the vertex order of the frames and of the stream}
+  ///     \cgalParamDefault{an automatically indexed internal map}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{geom_traits}
+  ///     \cgalParamDescription{an instance of a geometric traits class, passed to the segmentation}
+  ///     \cgalParamDefault{the kernel of the point type}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  /// \throws Mesh_sequence_compression::Invalid_input_error if `tm` has a face that is not a triangle, no
+  /// vertex or no face, if a parameter is out of range, or if the cluster map has a value out of range.
+  template <typename NamedParameters = Mesh_sequence_compression::parameters::Default_named_parameters>
+  explicit Mesh_sequence_encoder(const TriangleMesh& tm,
+                                 const NamedParameters& np = Mesh_sequence_compression::parameters::default_values())
+  {
+    namespace MSC = Mesh_sequence_compression;
+    using MSC::parameters::choose_parameter;
+    using MSC::parameters::get_parameter;
+    reference_ = MSC::Mesh_sequence(tm, np); // connectivity + the mesh's positions; checks triangles
+    V_ = reference_.number_of_vertices();
+    if(V_ == 0) throw MSC::Invalid_input_error("Mesh_sequence_encoder: the reference mesh has no vertex");
+    if(reference_.number_of_triangles() == 0)
+      throw MSC::Invalid_input_error("Mesh_sequence_encoder: the reference mesh has no face");
+
+    settings_.reference_bits = unsigned(choose_parameter(get_parameter(np, MSC::internal_np::reference_quantization_bits), 12u));
+    settings_.side_information_bits =
+      unsigned(choose_parameter(get_parameter(np, MSC::internal_np::side_information_quantization_bits), 12u));
+    set_target_bpvf(double(choose_parameter(get_parameter(np, MSC::internal_np::target_bpvf), 6.0)));
+    for(unsigned b : {settings_.reference_bits, settings_.side_information_bits})
+      if(b < 4 || b > 24)
+        throw MSC::Invalid_input_error("Mesh_sequence_encoder: quantization bits must be in [4, 24], got " + std::to_string(b));
+    settings_.progress = choose_parameter(get_parameter(np, MSC::internal_np::progress_callback),
+                                          std::function<void(const char*, double)>());
+    const unsigned hw = std::thread::hardware_concurrency();
+    settings_.threads = hw == 0 ? 1u : (std::min)(hw, 4u);
+
+    const auto cluster_map = get_parameter(np, MSC::internal_np::vertex_cluster_map);
+    if constexpr(!std::is_same<std::decay_t<decltype(cluster_map)>, CGAL::internal_np::Param_not_found>::value) {
+      auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+      clusters_.assign(V_, 0);
+      std::size_t K = 0;
+      for(vertex_descriptor v : vertices(tm)) {
+        const auto c = get(cluster_map, v);
+        if(static_cast<std::int64_t>(c) < 0 || std::uint64_t(c) >= MSC::internal::max_stream_clusters || std::uint64_t(c) >= V_)
+          throw MSC::Invalid_input_error("Mesh_sequence_encoder: the vertex_cluster_map gives vertex "
+                                         + std::to_string(get(vim, v)) + " the cluster " + std::to_string(c)
+                                         + ", outside [0, min(4096, V))");
+        clusters_[static_cast<std::size_t>(get(vim, v))] = static_cast<std::uint32_t>(c);
+        K = (std::max)(K, std::size_t(c) + 1);
+      }
+      K_ = K;
+    } else {
+      const unsigned K = unsigned(choose_parameter(get_parameter(np, MSC::internal_np::number_of_clusters), 30u));
+      if(K == 0 || K > MSC::internal::max_stream_clusters || K > V_)
+        throw MSC::Invalid_input_error("Mesh_sequence_encoder: the number of clusters must be in [1, min(4096, V)], got "
+                                       + std::to_string(K));
+      const TriangleMesh* mesh = &tm;
+      segment_ = [mesh, np, K](const MSC::Mesh_sequence& frames) {
+        return MSC::internal::segment_for_encoding(
+          *mesh, frames, MSC::parameters::number_of_clusters(K, np));
+      };
+    }
+  }
+
+  /// sets the target rate, in bits per vertex per frame.
+  /// \throws Mesh_sequence_compression::Invalid_input_error if `bpvf` is not a positive finite number.
+  void set_target_bpvf(double bpvf)
+  {
+    if(!std::isfinite(bpvf) || !(bpvf > 0))
+      throw Mesh_sequence_compression::Invalid_input_error("Mesh_sequence_encoder: the target rate must be a positive number of "
+                                                           "bits per vertex per frame, got " + std::to_string(bpvf));
+    settings_.target_bpvf = bpvf;
+  }
+  /// returns the target rate, in bits per vertex per frame.
+  double target_bpvf() const { return settings_.target_bpvf; }
+
+  /// encodes the animation `frames` (every frame, frame 0 first; vertex `i` in the vertex order
+  /// of the reference mesh) and writes the stream to `os`.
+  /// \returns the statistics of the encoding
+  /// \throws Mesh_sequence_compression::Invalid_input_error if `frames` does not have the vertex and
+  /// triangle counts of the reference mesh, has fewer than two frames or a non-finite coordinate, or if
+  /// the target rate is below the minimum achievable rate (the message gives it).
+  /// \throws Mesh_sequence_compression::IO_error if writing to `os` fails.
+  Statistics encode(const Mesh_sequence_compression::Mesh_sequence& frames, std::ostream& os) const
+  {
+    namespace MSC = Mesh_sequence_compression;
+    if(frames.number_of_vertices() != V_)
+      throw MSC::Invalid_input_error("Mesh_sequence_encoder: the frames have " + std::to_string(frames.number_of_vertices())
+                                     + " vertices, the reference mesh has " + std::to_string(V_));
+    if(frames.number_of_triangles() != reference_.number_of_triangles() && frames.number_of_triangles() != 0)
+      throw MSC::Invalid_input_error("Mesh_sequence_encoder: the frames have " + std::to_string(frames.number_of_triangles())
+                                     + " triangles, the reference mesh has " + std::to_string(reference_.number_of_triangles()));
+    // The reference mesh's connectivity is the one coded.
+    MSC::Mesh_sequence seq(V_, reference_.triangles());
+    seq.reserve_frames(frames.number_of_frames());
+    for(std::size_t f = 0; f < frames.number_of_frames(); ++f) seq.append_frame(frames.frame(f));
+    return encode_checked(seq, os);
+  }
+
+  /// encodes frames given as a range of point ranges: each element of `frames` is a range of
+  /// `V` points in vertex order (CGAL points, or indexable triples such as `std::array<double, 3>`).
+  /// \throws as the other overload, and if a frame does not hold `V` points.
+  template <typename PointRanges,
+            typename = std::enable_if_t<Mesh_sequence_compression::internal::Is_point_range_range<PointRanges>::value> >
+  Statistics encode(const PointRanges& frames, std::ostream& os) const
+  {
+    Mesh_sequence_compression::Mesh_sequence seq(V_, reference_.triangles());
+    for(const auto& frame : frames) seq.append_frame(frame);
+    return encode_checked(seq, os);
+  }
+
+  /// encodes frames given as meshes with the connectivity of the reference mesh, one per frame, read
+  /// through their vertex point maps and vertex index maps (`np` applies to every mesh).
+  /// \tparam MeshRange a range of models of `FaceListGraph`
+  /// \throws as `encode()`, and if a mesh does not have `V` vertices.
+  template <typename MeshRange, typename NamedParameters = Mesh_sequence_compression::parameters::Default_named_parameters>
+  Statistics encode_meshes(const MeshRange& meshes, std::ostream& os,
+                           const NamedParameters& np = Mesh_sequence_compression::parameters::default_values()) const
+  {
+    Mesh_sequence_compression::Mesh_sequence seq(V_, reference_.triangles());
+    for(const auto& mesh : meshes) seq.append_frame_from_mesh(mesh, np);
+    return encode_checked(seq, os);
+  }
+
+private:
+  Statistics encode_checked(const Mesh_sequence_compression::Mesh_sequence& seq, std::ostream& os) const
+  {
+    namespace MSC = Mesh_sequence_compression;
+    MSC::internal::check_sequence_for_encoding(seq, "Mesh_sequence_encoder");
+    Statistics stats;
+    MSC::internal::Stage_clock clock(stats);
+    std::vector<std::uint32_t> clusters = clusters_;
+    std::size_t K = K_;
+    if(segment_) {
+      if(settings_.progress) settings_.progress("segmentation", 0);
+      clusters = segment_(seq);
+      K = 0;
+      for(std::uint32_t c : clusters) K = (std::max)(K, std::size_t(c) + 1);
+      if(K > MSC::internal::max_stream_clusters)
+        throw MSC::Invalid_input_error("Mesh_sequence_encoder: the segmentation made " + std::to_string(K)
+                                       + " clusters, more than the format's 4096");
+    }
+    clock.lap("segmentation");
+    const std::vector<std::uint8_t> bytes = MSC::internal::encode_sequence(seq, clusters, K, settings_, stats, clock);
+    os.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    if(!os) throw MSC::IO_error("Mesh_sequence_encoder: writing the stream failed");
+    clock.stop();
+    return stats;
+  }
+
+  Mesh_sequence_compression::Mesh_sequence reference_;
+  std::size_t V_ = 0, K_ = 0;
+  std::vector<std::uint32_t> clusters_;
+  std::function<std::vector<std::uint32_t>(const Mesh_sequence_compression::Mesh_sequence&)> segment_;
+  Mesh_sequence_compression::internal::Encoder_settings settings_;
+};
+
+} // namespace CGAL
+
+#endif // CGAL_MESH_SEQUENCE_ENCODER_H

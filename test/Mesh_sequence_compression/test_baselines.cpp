@@ -1,0 +1,238 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tests of the rate-distortion benchmark's baselines (benchmark/Mesh_sequence_compression/
+// baselines): BD-rate on curves whose answer is known, the lower convex hull, the mesh
+// predictor's exactness, the grid coder's half-step error bound, the PCA coders' near
+// exactness with every component, and that each decodes what it encodes and rejects a
+// truncated stream.
+
+#include "test_support.h"
+
+#include "baselines/bd_rate.h"
+#include "baselines/grid_temporal_codec.h"
+#include "baselines/mesh_prediction.h"
+#include "baselines/pca_codec.h"
+
+#include <CGAL/Mesh_sequence_compression/IO/mesh_sequence_io.h>
+#include <CGAL/Mesh_sequence_compression/metrics.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace MSC = CGAL::Mesh_sequence_compression;
+using namespace msc_baselines;
+
+namespace {
+
+// An n x n grid of two triangles per cell, deformed smoothly over F frames.
+MSC::Mesh_sequence make_sequence(std::size_t n, std::size_t F)
+{
+  std::vector<MSC::Mesh_sequence::Triangle> tris;
+  for(std::size_t i = 0; i + 1 < n; ++i)
+    for(std::size_t j = 0; j + 1 < n; ++j) {
+      const std::size_t a = i * n + j, b = a + 1, c = a + n, d = c + 1;
+      tris.push_back({{a, b, d}});
+      tris.push_back({{a, d, c}});
+    }
+  MSC::Mesh_sequence seq(n * n, tris);
+  std::vector<double> xyz(3 * n * n);
+  for(std::size_t f = 0; f < F; ++f) {
+    const double t = 0.15 * double(f);
+    for(std::size_t i = 0; i < n; ++i)
+      for(std::size_t j = 0; j < n; ++j) {
+        const double x = double(j) / double(n - 1), y = double(i) / double(n - 1);
+        double* p = &xyz[3 * (i * n + j)];
+        p[0] = x + 0.1 * std::sin(t + 2 * y);
+        p[1] = y + 0.05 * t * x;
+        p[2] = 0.2 * std::sin(3 * x + t) * std::cos(2 * y - 0.5 * t);
+      }
+    seq.append_frame(xyz.data());
+  }
+  return seq;
+}
+
+std::vector<Rd_sample> curve(const std::vector<double>& rate, const std::vector<double>& kg, double scale = 1)
+{
+  std::vector<Rd_sample> c;
+  for(std::size_t i = 0; i < rate.size(); ++i) c.push_back({scale * rate[i], kg[i]});
+  return c;
+}
+
+} // namespace
+
+MSC_TEST_CASE("bd_rate/scaled_curve")
+{
+  const std::vector<double> r = {1.0, 2.0, 3.5, 5.0, 8.0, 12.0}, kg = {2.0, 1.0, 0.5, 0.25, 0.1, 0.04};
+  for(Bd_interpolation m : {Bd_interpolation::pchip, Bd_interpolation::cubic_polynomial}) {
+    MSC_CHECK_CLOSE(bd_rate(curve(r, kg), curve(r, kg, 0.8), m).percent, -20.0, 1e-9);
+    MSC_CHECK_CLOSE(bd_rate(curve(r, kg), curve(r, kg, 1.25), m).percent, 25.0, 1e-9);
+    MSC_CHECK_CLOSE(bd_rate(curve(r, kg), curve(r, kg), m).percent, 0.0, 1e-9);
+  }
+  // the shared range: the test curve covers KG [0.1, 1] only (its end slopes differ from the
+  // reference's there, hence the small tolerance)
+  const std::vector<double> r2 = {2.0, 3.5, 5.0, 8.0}, kg2 = {1.0, 0.5, 0.25, 0.1};
+  const Bd_rate_result b = bd_rate(curve(r, kg), curve(r2, kg2, 0.5));
+  MSC_CHECK_CLOSE(b.percent, -50.0, 0.05);
+  MSC_CHECK_CLOSE(b.kg_low, 0.1, 1e-12);
+  MSC_CHECK_CLOSE(b.kg_high, 1.0, 1e-12);
+}
+
+MSC_TEST_CASE("bd_rate/analytic_difference")
+{
+  // log10 R_ref = 0.2 + 0.02 q, log10 R_test = log10 R_ref + c (q - 30)^2 on q in [20, 40]
+  // (both increasing: c < 0.002): mean difference c * 100 / 3, so BD-rate = 10^(c 100/3) - 1.
+  const double c = 0.0009, expected = (std::pow(10.0, c * 100.0 / 3.0) - 1.0) * 100.0;
+  std::vector<Rd_sample> ref, test;
+  for(int i = 0; i <= 8; ++i) {
+    const double q = 20.0 + 2.5 * i, kg = std::pow(10.0, -q / 20.0);
+    ref.push_back({std::pow(10.0, 0.2 + 0.02 * q), kg});
+    test.push_back({std::pow(10.0, 0.2 + 0.02 * q + c * (q - 30) * (q - 30)), kg});
+  }
+  MSC_CHECK_CLOSE(bd_rate(ref, test, Bd_interpolation::cubic_polynomial).percent, expected, 1e-8);
+  MSC_CHECK_CLOSE(bd_rate(ref, test, Bd_interpolation::pchip).percent, expected, 0.01 * expected);
+  // a curve whose rate rises at low quality: its dominated points are dropped, the range shrinks
+  std::vector<Rd_sample> bent = test;
+  bent[0].rate = 10 * bent[2].rate;
+  const Bd_rate_result rb = bd_rate(ref, bent, Bd_interpolation::pchip);
+  MSC_CHECK(std::isfinite(rb.percent) && rb.kg_high < ref[0].kg);
+  // disjoint KG ranges: no answer
+  const std::vector<Rd_sample> far = {{1.0, 50.0}, {2.0, 40.0}};
+  MSC_CHECK(std::isnan(bd_rate(ref, far).percent));
+}
+
+MSC_TEST_CASE("bd_rate/lower_convex_hull")
+{
+  // hull: (1,10) (2,4) (4,2) (8,1); (3,5) above it, (9,1.5) dominated, (5,3) above the hull
+  const std::vector<Rd_sample> p = {{3, 5}, {1, 10}, {4, 2}, {2, 4}, {9, 1.5}, {8, 1}, {5, 3}, {-1, 1}};
+  const std::vector<std::size_t> h = lower_convex_hull(p);
+  MSC_REQUIRE(h.size() == 4);
+  MSC_CHECK(h[0] == 1 && h[1] == 3 && h[2] == 2 && h[3] == 5);
+}
+
+MSC_TEST_CASE("baselines/mesh_predictor")
+{
+  const MSC::Mesh_sequence seq = make_sequence(12, 1);
+  const std::size_t V = seq.number_of_vertices();
+  const Mesh_predictor pred(V, seq.triangles());
+  MSC_REQUIRE(pred.order().size() == V);
+  // values affine in the grid coordinates: the parallelogram rule predicts them exactly
+  std::vector<std::int32_t> lin(2 * V);
+  for(std::size_t v = 0; v < V; ++v) { lin[2 * v] = std::int32_t(7 * (v % 12) - 3 * (v / 12) + 5); lin[2 * v + 1] = std::int32_t(v / 12); }
+  std::size_t nonzero = 0;
+  std::vector<std::int64_t> p(2);
+  for(std::size_t i = 0; i < V; ++i) {
+    pred.predict(i, lin.data(), 2, p.data());
+    const std::uint32_t v = pred.order()[i];
+    if(p[0] != lin[2 * v] || p[1] != lin[2 * v + 1]) ++nonzero;
+  }
+  MSC_CHECK(nonzero <= 3); // only the seed face's three vertices lack a parallelogram
+  if(nonzero > 3) std::cerr << nonzero << " mispredicted vertices" << std::endl;
+  // exact round trip of arbitrary values
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<std::int32_t> u(-100000, 100000);
+  std::vector<std::int32_t> x(5 * V), y(5 * V, 0);
+  for(auto& e : x) e = u(rng);
+  MSC::internal::Range_encoder enc;
+  std::vector<MSC::internal::Adaptive_integer_model> m(5), m2(5);
+  pred.encode(enc, m, x.data(), 5);
+  const std::vector<std::uint8_t> bytes = enc.finish();
+  MSC::internal::Range_decoder dec(bytes.data(), bytes.size());
+  pred.decode(dec, m2, y.data(), 5);
+  MSC_CHECK(!dec.failed());
+  MSC_CHECK(x == y);
+}
+
+MSC_TEST_CASE("baselines/grid_temporal")
+{
+  const MSC::Mesh_sequence seq = make_sequence(15, 20);
+  const Mesh_predictor pred(seq.number_of_vertices(), seq.triangles());
+  std::size_t previous_size = 0;
+  for(unsigned bits : {6u, 10u, 16u}) {
+    const Grid_temporal_encoding e = encode_grid_temporal(seq, bits, pred);
+    MSC_CHECK(e.bytes.size() > previous_size); // more bits, more bytes
+    previous_size = e.bytes.size();
+    const MSC::Mesh_sequence d = decode_grid_temporal(e.bytes.data(), e.bytes.size(), seq.triangles(), pred);
+    MSC_REQUIRE(d.number_of_frames() == seq.number_of_frames());
+    const MSC::internal::Quantization_grid g = global_grid(seq, bits);
+    double worst[3] = {0, 0, 0};
+    bool exact = true;
+    for(std::size_t i = 0; i < seq.coordinates().size(); ++i) {
+      const int a = int(i % 3);
+      const double x = seq.coordinates()[i], y = d.coordinates()[i];
+      worst[a] = std::max(worst[a], std::abs(x - y) / g.step(a));
+      exact = exact && y == g.dequantize(g.quantize(x, a), a);
+    }
+    MSC_CHECK(exact); // decoded = the grid levels of the input
+    for(int a = 0; a < 3; ++a) {
+      MSC_CHECK(worst[a] <= 0.5 + 1e-9);   // the half-step bound
+      MSC_CHECK(worst[a] > 0.3);           // and it is nearly reached
+    }
+  }
+  const Grid_temporal_encoding e = encode_grid_temporal(seq, 10, pred);
+  MSC_CHECK_THROWS(decode_grid_temporal(e.bytes.data(), e.bytes.size() / 2, seq.triangles(), pred),
+                   MSC::Corrupted_stream_error, "");
+}
+
+MSC_TEST_CASE("baselines/pca")
+{
+  const MSC::Mesh_sequence seq = make_sequence(14, 16);
+  const std::size_t F = seq.number_of_frames();
+  const Mesh_predictor pred(seq.number_of_vertices(), seq.triangles());
+  const Pca_decomposition d(seq);
+  // eigenvalues decreasing and non-negative
+  for(Eigen::Index i = 0; i + 1 < d.eigenvalues.size(); ++i) MSC_CHECK(d.eigenvalues(i) >= d.eigenvalues(i + 1));
+  MSC_CHECK(d.eigenvalues(d.eigenvalues.size() - 1) > -1e-9 * d.eigenvalues(0));
+  // every component, fine steps: nearly lossless; both variants decode the same values
+  const Pca_projection all(d, unsigned(F), 22, 22);
+  const Pca_encoding am = encode_pca(all, Pca_variant::alexa_mueller, pred);
+  const Pca_encoding cd = encode_pca(all, Pca_variant::coddyac, pred);
+  const MSC::Mesh_sequence da = decode_pca(am.bytes.data(), am.bytes.size(), seq.triangles(), pred);
+  const MSC::Mesh_sequence dc = decode_pca(cd.bytes.data(), cd.bytes.size(), seq.triangles(), pred);
+  MSC_CHECK(da.coordinates() == dc.coordinates());
+  MSC_CHECK(MSC::max_vertex_error(seq, da) < 1e-5 * d.diagonal);
+  // fewer components: error grows, and the error with k components is near the truncation bound
+  // sqrt(sum of dropped eigenvalues) (Eckart-Young), quantization being fine
+  for(unsigned k : {1u, 3u, 6u}) {
+    const Pca_projection p(d, k, 20, 20);
+    const Pca_encoding e = encode_pca(p, Pca_variant::coddyac, pred);
+    const MSC::Mesh_sequence r = decode_pca(e.bytes.data(), e.bytes.size(), seq.triangles(), pred);
+    double dropped = 0;
+    for(Eigen::Index i = k; i < d.eigenvalues.size(); ++i) dropped += std::max(0.0, d.eigenvalues(i));
+    double err = 0;
+    for(std::size_t i = 0; i < seq.coordinates().size(); ++i)
+      err += (seq.coordinates()[i] - r.coordinates()[i]) * (seq.coordinates()[i] - r.coordinates()[i]);
+    MSC_CHECK_CLOSE(std::sqrt(err), std::sqrt(dropped), 1e-3 * std::sqrt(dropped) + 1e-4 * d.diagonal);
+  }
+  // spatial prediction pays on a smooth mesh at moderate precision
+  const Pca_projection p(d, 6, 10, 10);
+  MSC_CHECK(encode_pca(p, Pca_variant::coddyac, pred).bytes.size() < encode_pca(p, Pca_variant::alexa_mueller, pred).bytes.size());
+  MSC_CHECK_THROWS(decode_pca(cd.bytes.data(), cd.bytes.size() - 3, seq.triangles(), pred), MSC::Corrupted_stream_error, "");
+}
+
+MSC_TEST_CASE("data/baselines_on_cow")
+{
+  const std::filesystem::path dir = msc_test::require_data_dir() / "cow";
+  if(!std::filesystem::exists(dir / "cow_frame0000.obj")) throw msc_test::Skip{"cow not in the shared data"};
+  const MSC::Mesh_sequence seq = MSC::IO::read_mesh_sequence((dir / "cow_frame0000.obj").string(), {(dir / "cow.pc2").string()});
+  const Mesh_predictor pred(seq.number_of_vertices(), seq.triangles());
+  // grid: the half-step bound on a real sequence, and real entropy coding (far below 3 x 10 bits)
+  const Grid_temporal_encoding e = encode_grid_temporal(seq, 10, pred);
+  const MSC::Mesh_sequence d = decode_grid_temporal(e.bytes.data(), e.bytes.size(), seq.triangles(), pred);
+  const MSC::internal::Quantization_grid g = global_grid(seq, 10);
+  double worst = 0;
+  for(std::size_t i = 0; i < seq.coordinates().size(); ++i)
+    worst = std::max(worst, std::abs(seq.coordinates()[i] - d.coordinates()[i]) / g.step(int(i % 3)));
+  MSC_CHECK(worst <= 0.5 + 1e-9);
+  MSC_CHECK(MSC::bpvf(8 * e.bytes.size(), seq.number_of_vertices(), seq.number_of_frames()) < 20.0);
+  // PCA on the first 40 frames: every component and fine steps are nearly lossless
+  MSC::Mesh_sequence part(seq.number_of_vertices(), seq.triangles());
+  for(std::size_t f = 0; f < 40; ++f) part.append_frame(seq.frame(f));
+  const Pca_decomposition pd(part);
+  const Pca_encoding pe = encode_pca(Pca_projection(pd, 40, 22, 22), Pca_variant::coddyac, pred);
+  const MSC::Mesh_sequence pdec = decode_pca(pe.bytes.data(), pe.bytes.size(), part.triangles(), pred);
+  MSC_CHECK(MSC::kg_error(part, pdec) < 1e-3);
+}
+
+MSC_TEST_MAIN()

@@ -1,0 +1,438 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tests of Mesh_sequence_encoder and Mesh_sequence_decoder: round trips, rate control,
+// monotone distortion, caller-given segmentations, mesh types and kernels, bad input,
+// truncated and corrupted streams, determinism, random access.
+
+#include "test_support.h"
+
+#include "sample_sequence.h"
+
+#include <CGAL/Mesh_sequence_decoder.h>
+#include <CGAL/Mesh_sequence_encoder.h>
+#include <CGAL/Mesh_sequence_compression/IO/mesh_sequence_io.h>
+#include <CGAL/Mesh_sequence_compression/internal/byte_io.h>
+#include <CGAL/Mesh_sequence_compression/metrics.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <boost/property_map/function_property_map.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace MSC = CGAL::Mesh_sequence_compression;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+typedef CGAL::Simple_cartesian<double> Cartesian;
+typedef CGAL::Surface_mesh<Epick::Point_3> Surface_mesh;
+typedef CGAL::Polyhedron_3<Cartesian> Polyhedron;
+
+namespace {
+
+// The shipped sample, small: level 3 (642 vertices), 48 frames.
+const MSC::Mesh_sequence& sample()
+{
+  static const MSC::Mesh_sequence s = MSC::examples::make_sample_sequence(3, 48);
+  return s;
+}
+
+template <typename Mesh>
+Mesh mesh_of(const MSC::Mesh_sequence& seq)
+{
+  Mesh m;
+  std::vector<std::array<double, 3> > points;
+  for(std::size_t v = 0; v < seq.number_of_vertices(); ++v) points.push_back(seq.position(0, v));
+  std::vector<std::array<std::size_t, 3> > triangles(seq.triangles().begin(), seq.triangles().end());
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, m);
+  return m;
+}
+
+// A caller-made segmentation of the sample: by octant of frame 0 (8 clusters).
+std::vector<std::size_t> octant_clusters(const MSC::Mesh_sequence& seq)
+{
+  std::vector<std::size_t> c(seq.number_of_vertices());
+  for(std::size_t v = 0; v < c.size(); ++v) {
+    const auto p = seq.position(0, v);
+    c[v] = (p[0] > 0 ? 1 : 0) + (p[1] > 0 ? 2 : 0) + (p[2] > 0 ? 4 : 0);
+  }
+  return c;
+}
+
+// Encodes with a caller-given segmentation (vector-backed map: Surface_mesh indices convert to size_t).
+std::string encode_with(const MSC::Mesh_sequence& seq, const std::vector<std::size_t>& clusters, double bpvf,
+                        MSC::Mesh_sequence_encoding_statistics* stats = nullptr)
+{
+  const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
+  CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+    sm, MSC::parameters::target_bpvf(bpvf, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters))));
+  std::ostringstream os;
+  const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(seq, os);
+  if(stats) *stats = s;
+  return os.str();
+}
+
+MSC::Mesh_sequence decode_string(const std::string& bytes)
+{
+  std::istringstream is(bytes);
+  CGAL::Mesh_sequence_decoder decoder(is);
+  return decoder.decode();
+}
+
+std::vector<std::uint8_t> to_bytes(const std::string& s) { return std::vector<std::uint8_t>(s.begin(), s.end()); }
+
+// The same oriented triangles, whatever their order and first vertex (the codec keeps the
+// vertex order and the orientation, not the face order).
+bool same_triangles(std::vector<MSC::Mesh_sequence::Triangle> a, std::vector<MSC::Mesh_sequence::Triangle> b)
+{
+  auto normalise = [](std::vector<MSC::Mesh_sequence::Triangle>& t) {
+    for(auto& x : t)
+      while(x[0] > x[1] || x[0] > x[2]) x = {{x[1], x[2], x[0]}};
+    std::sort(t.begin(), t.end());
+  };
+  normalise(a);
+  normalise(b);
+  return a == b;
+}
+
+bool within_window(double achieved, double target) { return achieved <= 1.01 * target && achieved >= 0.97 * target; }
+
+} // namespace
+
+MSC_TEST_CASE("round trip on the sample: sizes, rate, and the encoder's error figure is the decoder's")
+{
+  MSC::Mesh_sequence_encoding_statistics stats;
+  const std::string bytes = encode_with(sample(), octant_clusters(sample()), 6.0, &stats);
+  const MSC::Mesh_sequence decoded = decode_string(bytes);
+  MSC_REQUIRE(decoded.number_of_vertices() == sample().number_of_vertices());
+  MSC_REQUIRE(decoded.number_of_frames() == sample().number_of_frames());
+  MSC_CHECK(same_triangles(decoded.triangles(), sample().triangles()));
+  MSC_CHECK(stats.bytes == bytes.size());
+  std::size_t sum = 0;
+  for(const auto& p : stats.section_bytes) sum += p.second;
+  MSC_CHECK(sum == bytes.size());
+  MSC_CHECK_CLOSE(stats.bpvf, 8.0 * double(bytes.size()) / (642.0 * 48.0), 1e-12);
+  const double kg = MSC::kg_error(sample(), decoded);
+  // The encoder reconstructs exactly what the decoder computes (closed loop, same code).
+  MSC_CHECK(kg == stats.kg_error);
+  MSC_CHECK(within_window(stats.bpvf, 6.0));
+  MSC_CHECK(kg > 0 && kg < 2);
+  // Frame 0 is the reference frame at 12 bits: its error is below half a grid step per axis.
+  const double diagonal = MSC::bounding_box_diagonal(sample());
+  for(std::size_t v = 0; v < 642; ++v)
+    for(int a = 0; a < 3; ++a)
+      MSC_CHECK(std::abs(decoded.frame(0)[3 * v + a] - sample().frame(0)[3 * v + a]) <= diagonal / 4095.0);
+}
+
+MSC_TEST_CASE("rate control: the real size lands in [-3%, +1%] of the target over a sweep, KG decreasing")
+{
+  const MSC::Mesh_sequence seq = MSC::examples::make_sample_sequence(4, 60);
+  const std::vector<std::size_t> clusters = octant_clusters(seq);
+  double previous_kg = std::numeric_limits<double>::infinity();
+  for(double target : {3.0, 4.0, 6.0, 8.0, 10.0, 12.0}) {
+    MSC::Mesh_sequence_encoding_statistics s;
+    const std::string bytes = encode_with(seq, clusters, target, &s);
+    const double achieved = 8.0 * double(bytes.size()) / (double(seq.number_of_vertices()) * double(seq.number_of_frames()));
+    const double kg = MSC::kg_error(seq, decode_string(bytes));
+    std::cout << "  target " << target << ": " << achieved << " bpvf, KG " << kg << " %" << std::endl;
+    MSC_CHECK(within_window(achieved, target));
+    MSC_CHECK(kg < previous_kg);
+    previous_kg = kg;
+  }
+}
+
+MSC_TEST_CASE("a target below the side information's cost is refused, naming the minimum rate")
+{
+  MSC::Mesh_sequence_encoding_statistics s;
+  encode_with(sample(), octant_clusters(sample()), 8.0, &s);
+  MSC_CHECK(s.minimum_bpvf > 0.5 && s.minimum_bpvf < 8.0);
+  MSC_CHECK_THROWS(encode_with(sample(), octant_clusters(sample()), 0.5 * s.minimum_bpvf), MSC::Invalid_input_error,
+                   "minimum achievable rate");
+  // Just above the minimum is feasible.
+  MSC::Mesh_sequence_encoding_statistics t;
+  encode_with(sample(), octant_clusters(sample()), 1.01 * s.minimum_bpvf, &t);
+  MSC_CHECK(t.bpvf <= 1.01 * 1.01 * s.minimum_bpvf);
+}
+
+MSC_TEST_CASE("the caller's segmentation is the one coded, including degenerate clusters")
+{
+  std::vector<std::size_t> clusters = octant_clusters(sample());
+  clusters[0] = 8;  // a one-vertex cluster
+  clusters[1] = 9;  // another
+  clusters[2] = 9;  // ... of two vertices (collinear)
+  const std::string bytes = encode_with(sample(), clusters, 7.0);
+  const CGAL::Mesh_sequence_decoder decoder(to_bytes(bytes));
+  MSC_CHECK(decoder.number_of_clusters() == 10);
+  const std::vector<std::uint32_t>& keys = decoder.key_vector();
+  MSC_REQUIRE(keys.size() == clusters.size());
+  bool same = true;
+  for(std::size_t v = 0; v < keys.size(); ++v) same = same && keys[v] == clusters[v];
+  MSC_CHECK(same);
+  const double kg = MSC::kg_error(sample(), decoder.decode());
+  MSC_CHECK(std::isfinite(kg) && kg < 2);
+  // A single cluster works too (no adjacent cluster, no weight).
+  const std::string one = encode_with(sample(), std::vector<std::size_t>(642, 0), 7.0);
+  MSC_CHECK(CGAL::Mesh_sequence_decoder(to_bytes(one)).number_of_clusters() == 1);
+  MSC_CHECK(MSC::kg_error(sample(), decode_string(one)) < 5);
+}
+
+MSC_TEST_CASE("Surface_mesh, Polyhedron_3 with another kernel, point ranges and frame meshes give the same stream")
+{
+  const MSC::Mesh_sequence& seq = sample();
+  const std::vector<std::size_t> clusters = octant_clusters(seq);
+  const std::string reference = encode_with(seq, clusters, 6.0);
+
+  // Polyhedron_3 over Simple_cartesian<double>; its vertex index map is the insertion order.
+  Polyhedron poly = mesh_of<Polyhedron>(seq);
+  auto vim = CGAL::get_initialized_vertex_index_map(poly);
+  std::vector<std::size_t> by_index = clusters;
+  auto cmap = boost::make_function_property_map<boost::graph_traits<Polyhedron>::vertex_descriptor>(
+    [&](boost::graph_traits<Polyhedron>::vertex_descriptor v) { return by_index[get(vim, v)]; });
+  CGAL::Mesh_sequence_encoder<Polyhedron> encoder(
+    poly, MSC::parameters::target_bpvf(6.0, MSC::parameters::vertex_cluster_map(cmap)));
+  std::ostringstream a;
+  encoder.encode(seq, a);
+  MSC_CHECK(a.str() == reference);
+
+  // A range of point ranges (Simple_cartesian points).
+  std::vector<std::vector<Cartesian::Point_3> > frames(seq.number_of_frames());
+  for(std::size_t f = 0; f < frames.size(); ++f)
+    for(std::size_t v = 0; v < seq.number_of_vertices(); ++v) frames[f].push_back(seq.point<Cartesian::Point_3>(f, v));
+  std::ostringstream b;
+  encoder.encode(frames, b);
+  MSC_CHECK(b.str() == reference);
+
+  // Frame meshes of the same connectivity, read through their vertex point maps.
+  std::vector<Polyhedron> meshes;
+  for(std::size_t f = 0; f < 5; ++f) {
+    Polyhedron p = poly;
+    std::size_t v = 0;
+    for(auto vd : vertices(p)) put(CGAL::get(CGAL::vertex_point, p), vd, seq.point<Cartesian::Point_3>(f, v++));
+    meshes.push_back(p);
+  }
+  std::ostringstream c;
+  encoder.set_target_bpvf(20.0); // 5 frames: frame 0 weighs more per frame
+  const auto s = encoder.encode_meshes(meshes, c);
+  MSC_CHECK(s.number_of_frames == 5);
+  const MSC::Mesh_sequence five = decode_string(c.str());
+  MSC_CHECK(five.number_of_frames() == 5 && five.number_of_vertices() == 642);
+
+  // The reference mesh decodes into a Polyhedron_3 and a Surface_mesh, vertex order kept.
+  const CGAL::Mesh_sequence_decoder decoder(to_bytes(reference));
+  const MSC::Mesh_sequence first = decoder.decode_frames(0, 1);
+  Polyhedron out;
+  decoder.decode_reference_mesh(out);
+  MSC_REQUIRE(num_vertices(out) == 642 && num_faces(out) == seq.number_of_triangles());
+  std::size_t i = 0;
+  bool same = true;
+  for(auto vd : vertices(out)) {
+    const auto p = get(CGAL::vertex_point, out, vd);
+    same = same && p.x() == first.frame(0)[3 * i] && p.y() == first.frame(0)[3 * i + 1] && p.z() == first.frame(0)[3 * i + 2];
+    ++i;
+  }
+  MSC_CHECK(same);
+  Surface_mesh sm_out;
+  decoder.decode_reference_mesh(sm_out);
+  MSC_CHECK(num_vertices(sm_out) == 642 && same_triangles(MSC::Mesh_sequence(sm_out).triangles(), seq.triangles()));
+}
+
+MSC_TEST_CASE("bad input: vertex count mismatch, NaN, zero or one frame, non-triangle mesh, bad parameters")
+{
+  const MSC::Mesh_sequence& seq = sample();
+  const std::vector<std::size_t> clusters = octant_clusters(seq);
+  const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
+  CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+    sm, MSC::parameters::target_bpvf(6.0, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters))));
+  std::ostringstream os;
+  // Frame size mismatch.
+  const MSC::Mesh_sequence other = MSC::examples::make_sample_sequence(2, 3);
+  MSC_CHECK_THROWS(encoder.encode(other, os), MSC::Invalid_input_error, "vertices");
+  std::vector<std::vector<std::array<double, 3> > > frames(2, std::vector<std::array<double, 3> >(642, {{0, 0, 0}}));
+  frames[1].pop_back();
+  MSC_CHECK_THROWS(encoder.encode(frames, os), MSC::Invalid_input_error, "expected 642");
+  // NaN.
+  frames[1].push_back({{0, std::nan(""), 0}});
+  MSC_CHECK_THROWS(encoder.encode(frames, os), MSC::Invalid_input_error, "non-finite");
+  // Zero and one frame.
+  MSC_CHECK_THROWS(encoder.encode(std::vector<std::vector<std::array<double, 3> > >(), os), MSC::Invalid_input_error,
+                   "no frame");
+  MSC::Mesh_sequence single(seq.number_of_vertices(), seq.triangles());
+  single.append_frame(seq.frame(0));
+  MSC_CHECK_THROWS(encoder.encode(single, os), MSC::Invalid_input_error, "single frame");
+  MSC_CHECK(os.str().empty()); // nothing written on error
+  // Non-triangle mesh.
+  Surface_mesh quad;
+  auto v0 = quad.add_vertex(Epick::Point_3(0, 0, 0)), v1 = quad.add_vertex(Epick::Point_3(1, 0, 0));
+  auto v2 = quad.add_vertex(Epick::Point_3(1, 1, 0)), v3 = quad.add_vertex(Epick::Point_3(0, 1, 0));
+  quad.add_face(v0, v1, v2, v3);
+  MSC_CHECK_THROWS(CGAL::Mesh_sequence_encoder<Surface_mesh>{quad}, MSC::Invalid_input_error, "not a triangle");
+  // Parameters out of range.
+  MSC_CHECK_THROWS((CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, MSC::parameters::target_bpvf(-1.0))),
+                   MSC::Invalid_input_error, "target rate");
+  MSC_CHECK_THROWS((CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, MSC::parameters::reference_quantization_bits(30u))),
+                   MSC::Invalid_input_error, "[4, 24]");
+  MSC_CHECK_THROWS((CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, MSC::parameters::number_of_clusters(0u))),
+                   MSC::Invalid_input_error, "number of clusters");
+  std::vector<std::size_t> bad = clusters;
+  bad[7] = 5000;
+  MSC_CHECK_THROWS((CGAL::Mesh_sequence_encoder<Surface_mesh>(
+                     sm, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(bad)))),
+                   MSC::Invalid_input_error, "cluster");
+}
+
+MSC_TEST_CASE("truncated, bit-flipped and garbage streams are rejected with Corrupted_stream_error")
+{
+  const std::string good = encode_with(sample(), octant_clusters(sample()), 5.0);
+  auto decode_all = [](const std::vector<std::uint8_t>& bytes) {
+    const CGAL::Mesh_sequence_decoder d(bytes);
+    Polyhedron p;
+    d.decode_reference_mesh(p);
+    return d.decode();
+  };
+  MSC_REQUIRE(decode_all(to_bytes(good)).number_of_frames() == 48);
+  // Every truncation fails (a few lengths near each boundary, and a spread of others).
+  std::size_t failures = 0, tries = 0;
+  for(std::size_t len = 0; len < good.size(); len += (len < 64 ? 1 : 97)) {
+    ++tries;
+    try { decode_all(to_bytes(good.substr(0, len))); }
+    catch(const MSC::Corrupted_stream_error&) { ++failures; }
+  }
+  MSC_CHECK(failures == tries);
+  MSC_CHECK_THROWS(decode_all(std::vector<std::uint8_t>()), MSC::Corrupted_stream_error, "truncated");
+  MSC_CHECK_THROWS(decode_all(to_bytes("MSQX" + good.substr(4))), MSC::Corrupted_stream_error, "magic");
+  std::string later = good;
+  later[4] = 9;
+  MSC_CHECK_THROWS(decode_all(to_bytes(later)), MSC::Corrupted_stream_error, "version");
+  MSC_CHECK_THROWS(decode_all(to_bytes(good + "x")), MSC::Corrupted_stream_error, "unexpected bytes");
+  // Every single-bit flip is caught (header or section CRC).
+  failures = tries = 0;
+  for(std::size_t i = 0; i < good.size(); i += (i < 200 ? 1 : 13)) {
+    std::vector<std::uint8_t> b = to_bytes(good);
+    b[i] ^= std::uint8_t(1u << (i % 8));
+    ++tries;
+    try { decode_all(b); }
+    catch(const MSC::Corrupted_stream_error&) { ++failures; }
+  }
+  MSC_CHECK(failures == tries);
+  // Garbage behind valid CRCs (the CRC recomputed after the damage): the section decoders
+  // must fail cleanly or decode something, never crash or hang.
+  const CGAL::Mesh_sequence_decoder ok(to_bytes(good));
+  std::size_t offset = std::size_t(ok.sections()[0].bytes);
+  std::size_t clean = 0;
+  for(const auto& s : ok.sections()) {
+    if(s.name == "header") continue;
+    for(int trial = 0; trial < 8; ++trial) {
+      std::vector<std::uint8_t> b = to_bytes(good);
+      for(std::size_t k = 0; k < s.bytes; k += 1 + trial * 7) b[offset + k] ^= std::uint8_t(0x5A + 17 * trial + k);
+      // Patch the section's CRC in the header's table, then the header CRC.
+      const std::uint32_t crc = MSC::internal::crc32(b.data() + offset, s.bytes);
+      const std::uint32_t old_crc = MSC::internal::crc32(reinterpret_cast<const std::uint8_t*>(good.data()) + offset, s.bytes);
+      const std::size_t header_end = ok.sections()[0].bytes - 4;
+      for(std::size_t p = 10; p + 4 <= header_end; ++p) {
+        std::uint32_t x = std::uint32_t(b[p]) | std::uint32_t(b[p + 1]) << 8 | std::uint32_t(b[p + 2]) << 16
+                          | std::uint32_t(b[p + 3]) << 24;
+        if(x == old_crc) {
+          for(int q = 0; q < 4; ++q) b[p + q] = std::uint8_t(crc >> (8 * q));
+          break;
+        }
+      }
+      const std::uint32_t hcrc = MSC::internal::crc32(b.data(), header_end);
+      for(int q = 0; q < 4; ++q) b[header_end + q] = std::uint8_t(hcrc >> (8 * q));
+      try { decode_all(b); ++clean; }
+      catch(const MSC::Corrupted_stream_error&) { ++clean; }
+    }
+    offset += s.bytes;
+  }
+  MSC_CHECK(clean == 5 * 8);
+}
+
+MSC_TEST_CASE("encoding is deterministic, and frame ranges decode as the slices of the whole")
+{
+  const std::string a = encode_with(sample(), octant_clusters(sample()), 6.0);
+  const std::string b = encode_with(sample(), octant_clusters(sample()), 6.0);
+  MSC_CHECK(a == b);
+  const CGAL::Mesh_sequence_decoder decoder(to_bytes(a));
+  MSC_CHECK(decoder.number_of_vertices() == 642 && decoder.number_of_frames() == 48 && decoder.number_of_clusters() == 8);
+  MSC_CHECK(decoder.reference_quantization_bits() == 12 && decoder.side_information_quantization_bits() == 12);
+  MSC_CHECK(decoder.residual_coder() == 1 && decoder.target_bpvf() == 6.0);
+  const MSC::Mesh_sequence all = decoder.decode();
+  for(std::size_t first : {0, 1, 17, 40})
+    for(std::size_t last : {first + 1, std::min<std::size_t>(48, first + 9), std::size_t(48)}) {
+      const MSC::Mesh_sequence part = decoder.decode_frames(first, last);
+      MSC_REQUIRE(part.number_of_frames() == last - first);
+      bool same = true;
+      for(std::size_t f = first; f < last; ++f)
+        same = same && std::equal(all.frame(f), all.frame(f) + 3 * 642, part.frame(f - first));
+      MSC_CHECK(same);
+    }
+  MSC_CHECK_THROWS(decoder.decode_frames(5, 5), MSC::Invalid_input_error, "range");
+  MSC_CHECK_THROWS(decoder.decode_frames(0, 49), MSC::Invalid_input_error, "range");
+}
+
+MSC_TEST_CASE("the default segmentation runs when no cluster map is given")
+{
+  const MSC::Mesh_sequence seq = MSC::examples::make_sample_sequence(3, 12);
+  const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
+  CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+    sm, MSC::parameters::target_bpvf(8.0, MSC::parameters::number_of_clusters(7u)));
+  std::ostringstream os;
+  std::vector<std::string> stages;
+  const auto s = encoder.encode(seq, os);
+  MSC_CHECK(s.number_of_clusters == 7);
+  MSC_CHECK(CGAL::Mesh_sequence_decoder(to_bytes(os.str())).number_of_clusters() == 7);
+  MSC_CHECK(within_window(s.bpvf, 8.0));
+}
+
+// ------------------------------------------------------------------- shared data
+
+MSC_TEST_CASE("data/rate control and round trips on the shared sequences, 2 to 12 bpvf")
+{
+  const std::filesystem::path dir = msc_test::require_data_dir();
+  for(const std::string name : {"cow", "dance", "chicken_crossing", "horse_gallop", "samba"}) {
+    const std::string obj = (dir / name / (name + "_frame0000.obj")).string();
+    if(!std::filesystem::exists(obj)) continue;
+    std::vector<std::string> pc2;
+    if(name == "dance") pc2 = {(dir / "dance/dance_part1.pc2").string(), (dir / "dance/dance_part2.pc2").string()};
+    else pc2 = {(dir / name / (name + ".pc2")).string()};
+    const MSC::Mesh_sequence seq = MSC::IO::read_mesh_sequence(obj, pc2);
+    Surface_mesh sm;
+    MSC::IO::read_reference_mesh(obj, sm);
+    std::vector<std::size_t> clusters; // from the first (segmenting) encode
+    double previous_kg = std::numeric_limits<double>::infinity();
+    for(double target : {2.0, 4.0, 6.0, 8.0, 10.0, 12.0}) {
+      std::ostringstream os;
+      MSC::Mesh_sequence_encoding_statistics s;
+      if(clusters.empty()) {
+        CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(sm, MSC::parameters::target_bpvf(target));
+        s = encoder.encode(seq, os);
+      } else {
+        CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+          sm, MSC::parameters::target_bpvf(target, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters))));
+        s = encoder.encode(seq, os);
+      }
+      const CGAL::Mesh_sequence_decoder decoder(to_bytes(os.str()));
+      if(clusters.empty()) clusters.assign(decoder.key_vector().begin(), decoder.key_vector().end());
+      const double achieved = 8.0 * double(os.str().size()) / (double(seq.number_of_vertices()) * double(seq.number_of_frames()));
+      const double kg = MSC::kg_error(seq, decoder.decode());
+      std::cout << "  " << name << " target " << target << ": " << achieved << " bpvf, KG " << kg << " %" << std::endl;
+      MSC_CHECK(within_window(achieved, target));
+      MSC_CHECK(kg == s.kg_error);
+      MSC_CHECK(kg < previous_kg);
+      previous_kg = kg;
+    }
+  }
+}
+
+MSC_TEST_MAIN()
