@@ -10,6 +10,7 @@
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
 #include <CGAL/Mesh_sequence_compression/internal/bitstream_format.h>
 #include <CGAL/Mesh_sequence_compression/internal/key_vector_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/lossless_residual_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/motion_model.h>
 #include <CGAL/Mesh_sequence_compression/internal/reference_frame_coding.h>
 #include <CGAL/Mesh_sequence_compression/internal/residual_coder.h>
@@ -92,10 +93,13 @@ public:
   unsigned reference_quantization_bits() const { return header_.reference_bits; }
   /// returns the quantization bits of the side information.
   unsigned side_information_quantization_bits() const { return header_.side_information_bits; }
-  /// returns the identifier of the residual coder of the stream (1: context-adaptive arithmetic coder).
+  /// returns the identifier of the residual coder of the stream (1: context-adaptive arithmetic coder of the
+  /// quantized errors; 2: lossless float32 coder).
   unsigned residual_coder() const { return header_.residual_coder; }
   /// returns the name of the residual coder of the stream.
-  std::string residual_coder_name() const { return "context-adaptive"; }
+  std::string residual_coder_name() const { return lossless() ? "lossless-float32" : "context-adaptive"; }
+  /// returns `true` if the stream is lossless: every frame decodes to the encoder's float32 input exactly.
+  bool lossless() const { return (header_.flags & Mesh_sequence_compression::internal::lossless_stream_flag) != 0; }
   /// returns the rate the encoder was asked for, in bits per vertex per frame.
   double target_bpvf() const { return header_.target_bpvf; }
   /// returns the size of the stream in bytes.
@@ -176,7 +180,7 @@ public:
   /// `Mesh_sequence::coordinates()`). Decoding consecutive frames one call at a time costs the
   /// same as one call: the residual chunk last decoded is kept.
   /// \pre `first < last <= number_of_frames()`
-  /// 	hrows as the other overload.
+  /// \throws as the other overload.
   void decode_frames(std::size_t first, std::size_t last, double* xyz) const
   {
     namespace MSCI = Mesh_sequence_compression::internal;
@@ -186,6 +190,24 @@ public:
     const MSCI::Residual_section_index& ix = residual_index();
     const std::size_t V = number_of_vertices(), G = ix.frames_per_chunk;
     std::vector<double> prediction(3 * V);
+    if(lossless()) {
+      // Every frame is coded, frame 0 against the reference frame's positions.
+      for(std::size_t f = first; f < last; ++f) {
+        const std::size_t c = f / G;
+        const std::size_t f0 = c * G, nf = (std::min)(number_of_frames(), f0 + G) - f0;
+        if(c != loaded_chunk_) {
+          loaded_chunk_ = std::size_t(-1);
+          lossless_values_.resize(3 * V * nf);
+          MSCI::decode_lossless_chunk(adjacency(), ix.chunk[c], ix.chunk_size[c], V, nf, lossless_values_.data());
+          loaded_chunk_ = c;
+        }
+        if(f == 0) std::copy(ref.positions.begin(), ref.positions.end(), prediction.begin());
+        else MSCI::predict_frame(m, ref.positions.data(), f, prediction.data());
+        MSCI::reconstruct_lossless_frame(prediction.data(), lossless_values_.data() + 3 * V * (f - f0), V,
+                                         xyz + 3 * V * (f - first));
+      }
+      return;
+    }
     for(std::size_t f = first; f < last; ++f) {
       double* out = xyz + 3 * V * (f - first);
       if(f == 0) {
@@ -280,7 +302,7 @@ private:
     if(!residual_index_)
       residual_index_ = std::make_shared<MSCI::Residual_section_index>(
         MSCI::read_residual_index(payload(MSCI::residuals_section), length(MSCI::residuals_section), number_of_vertices(),
-                                  number_of_frames() - 1));
+                                  lossless() ? number_of_frames() : number_of_frames() - 1));
     return *residual_index_;
   }
 
@@ -292,6 +314,7 @@ private:
   mutable std::shared_ptr<Mesh_sequence_compression::internal::Motion_model> model_;
   mutable std::shared_ptr<Mesh_sequence_compression::internal::Residual_section_index> residual_index_;
   mutable std::vector<std::int32_t> chunk_values_;
+  mutable std::vector<std::int64_t> lossless_values_;
   mutable std::size_t loaded_chunk_ = std::size_t(-1);
 };
 

@@ -98,6 +98,14 @@ public:
   ///     \cgalParamType{`double`}
   ///     \cgalParamDefault{6}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{lossless}
+  ///     \cgalParamDescription{if `true`, the stream decodes to the input's float32 coordinates bit for bit, frame 0
+  ///                           included: each coordinate's prediction error is coded as sign, exponent and mantissa
+  ///                           relative to the float32 rounding of its prediction; `target_bpvf` is then ignored
+  ///                           (no rate control). Every coordinate must be a float32 value (as read from PC2)}
+  ///     \cgalParamType{`bool`}
+  ///     \cgalParamDefault{`false`}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{number_of_clusters}
   ///     \cgalParamDescription{the number of clusters \f$K\f$ of the segmentation}
   ///     \cgalParamType{`unsigned int`}
@@ -170,6 +178,7 @@ public:
     for(unsigned b : {settings_.reference_bits, settings_.side_information_bits})
       if(b < 4 || b > 24)
         throw MSC::Invalid_input_error("Mesh_sequence_encoder: quantization bits must be in [4, 24], got " + std::to_string(b));
+    settings_.lossless = bool(choose_parameter(get_parameter(np, MSC::internal_np::lossless), false));
     settings_.progress = choose_parameter(get_parameter(np, MSC::internal_np::progress_callback),
                                           std::function<void(const char*, double)>());
     const unsigned hw = std::thread::hardware_concurrency();
@@ -214,13 +223,16 @@ public:
   }
   /// returns the target rate, in bits per vertex per frame.
   double target_bpvf() const { return settings_.target_bpvf; }
+  /// returns `true` if the encoder works losslessly (named parameter `lossless`).
+  bool lossless() const { return settings_.lossless; }
 
   /// encodes the animation `frames` (every frame, frame 0 first; vertex `i` in the vertex order
   /// of the reference mesh) and writes the stream to `os`.
   /// \returns the statistics of the encoding
   /// \throws Mesh_sequence_compression::Invalid_input_error if `frames` does not have the vertex and
-  /// triangle counts of the reference mesh, has fewer than two frames or a non-finite coordinate, or if
-  /// the target rate is below the minimum achievable rate (the message gives it).
+  /// triangle counts of the reference mesh, has fewer than two frames or a non-finite coordinate, if
+  /// the target rate is below the minimum achievable rate (the message gives it), or, in lossless mode, if a
+  /// coordinate is not a float32 value.
   /// \throws Mesh_sequence_compression::IO_error if writing to `os` fails.
   Statistics encode(const Mesh_sequence_compression::Mesh_sequence& frames, std::ostream& os) const
   {
@@ -268,6 +280,7 @@ private:
   {
     namespace MSC = Mesh_sequence_compression;
     MSC::internal::check_sequence_for_encoding(seq, "Mesh_sequence_encoder");
+    if(settings_.lossless) MSC::internal::check_float32_for_lossless(seq, "Mesh_sequence_encoder");
     Statistics stats;
     MSC::internal::Stage_clock clock(stats);
     std::vector<std::uint32_t> clusters = clusters_;

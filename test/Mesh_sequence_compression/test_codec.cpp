@@ -27,6 +27,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -108,6 +109,43 @@ bool same_triangles(std::vector<MSC::Mesh_sequence::Triangle> a, std::vector<MSC
 }
 
 bool within_window(double achieved, double target) { return achieved <= 1.01 * target && achieved >= 0.97 * target; }
+
+// `seq` with every coordinate rounded to float32 (what a PC2 file holds).
+MSC::Mesh_sequence to_float32(const MSC::Mesh_sequence& seq)
+{
+  MSC::Mesh_sequence out(seq.number_of_vertices(), seq.triangles());
+  std::vector<double> frame(3 * seq.number_of_vertices());
+  for(std::size_t f = 0; f < seq.number_of_frames(); ++f) {
+    for(std::size_t j = 0; j < frame.size(); ++j) frame[j] = double(static_cast<float>(seq.frame(f)[j]));
+    out.append_frame(static_cast<const double*>(frame.data()));
+  }
+  return out;
+}
+
+// true if both sequences hold the same float32 bit patterns (sign of zero included).
+bool same_float32_bits(const MSC::Mesh_sequence& a, const MSC::Mesh_sequence& b)
+{
+  if(a.coordinates().size() != b.coordinates().size()) return false;
+  for(std::size_t i = 0; i < a.coordinates().size(); ++i) {
+    const float x = static_cast<float>(a.coordinates()[i]), y = static_cast<float>(b.coordinates()[i]);
+    if(double(x) != a.coordinates()[i] || double(y) != b.coordinates()[i] || std::memcmp(&x, &y, sizeof(float)) != 0)
+      return false;
+  }
+  return true;
+}
+
+std::string encode_lossless(const MSC::Mesh_sequence& seq, const std::vector<std::size_t>& clusters,
+                            MSC::Mesh_sequence_encoding_statistics* stats = nullptr)
+{
+  const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
+  CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+    sm, MSC::parameters::lossless(true, MSC::parameters::target_bpvf(
+                                          0.01, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters)))));
+  std::ostringstream os;
+  const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(seq, os);
+  if(stats) *stats = s;
+  return os.str();
+}
 
 } // namespace
 
@@ -381,6 +419,84 @@ MSC_TEST_CASE("encoding is deterministic, and frame ranges decode as the slices 
   MSC_CHECK_THROWS(decoder.decode_frames(0, 49), MSC::Invalid_input_error, "range");
 }
 
+MSC_TEST_CASE("lossless: float32 input decodes bit for bit, frame 0 included, edge values too, deterministic bytes")
+{
+  MSC::Mesh_sequence seq = to_float32(sample());
+  const std::vector<std::size_t> clusters = octant_clusters(seq);
+  MSC::Mesh_sequence_encoding_statistics s;
+  const std::string a = encode_lossless(seq, clusters, &s); // a target of 0.01 bpvf is ignored
+  MSC_CHECK(a == encode_lossless(seq, clusters));
+  MSC_CHECK(s.bytes == a.size() && s.rate_control_iterations == 0);
+  MSC_CHECK(a.size() < 12 * seq.number_of_vertices() * seq.number_of_frames()); // smaller than raw float32
+  const CGAL::Mesh_sequence_decoder decoder(to_bytes(a));
+  MSC_CHECK(decoder.lossless() && decoder.residual_coder() == 2 && decoder.residual_coder_name() == "lossless-float32");
+  const MSC::Mesh_sequence decoded = decoder.decode();
+  MSC_CHECK(same_float32_bits(seq, decoded));
+  MSC_CHECK(same_triangles(decoded.triangles(), seq.triangles()));
+  // Random access: a slice is the slice of the whole.
+  const MSC::Mesh_sequence part = decoder.decode_frames(23, 25);
+  MSC_CHECK(std::equal(part.frame(0), part.frame(0) + 6 * 642, decoded.frame(23)));
+
+  // Edge values: -0, subnormals, the largest magnitudes, far from any prediction.
+  std::vector<double> c = seq.coordinates();
+  const std::size_t V = seq.number_of_vertices();
+  auto at = [&](std::size_t f, std::size_t v, int axis) -> double& { return c[3 * (f * V + v) + std::size_t(axis)]; };
+  at(0, 0, 0) = -0.0;
+  at(0, 1, 1) = 0.0;
+  at(3, 2, 2) = -0.0;
+  at(4, 3, 0) = double(std::numeric_limits<float>::denorm_min());
+  at(5, 4, 1) = -double(std::numeric_limits<float>::denorm_min());
+  at(6, 5, 2) = double(std::numeric_limits<float>::min()) * 0.75f;
+  at(9, 9, 0) = double(static_cast<float>(-7.25e-30));
+  at(10, 10, 1) = double(static_cast<float>(1.0 + 1.0 / 1024));
+  MSC::Mesh_sequence edge(V, seq.triangles());
+  for(std::size_t f = 0; f < seq.number_of_frames(); ++f) edge.append_frame(c.data() + 3 * V * f);
+  const std::string e = encode_lossless(edge, clusters);
+  const MSC::Mesh_sequence edge_decoded = decode_string(e);
+  MSC_CHECK(same_float32_bits(edge, edge_decoded));
+  MSC_CHECK(std::signbit(edge_decoded.frame(0)[0]) && edge_decoded.frame(0)[0] == 0);
+  MSC_CHECK(!std::signbit(edge_decoded.frame(0)[3 * 1 + 1]));
+
+  // The largest differences (|d| near 2^32: -FLT_MAX predicted +FLT_MAX) through the coder itself, with
+  // predictions beyond the float range or NaN (clamped identically on both sides).
+  {
+    const MSC::internal::Vertex_adjacency adj(V, seq.triangles());
+    const float big = std::numeric_limits<float>::max();
+    std::vector<double> x(3 * V), p(3 * V), back(3 * V);
+    for(std::size_t j = 0; j < 3 * V; ++j) {
+      x[j] = seq.frame(1)[j];
+      p[j] = seq.frame(2)[j];
+    }
+    x[0] = big; p[0] = -double(big);
+    x[1] = -big; p[1] = 1e300;
+    x[2] = -0.0; p[2] = std::numeric_limits<double>::quiet_NaN();
+    x[3] = double(std::numeric_limits<float>::denorm_min()); p[3] = -double(big);
+    x[4] = 0.0; p[4] = -0.0;
+    std::vector<std::int64_t> d(3 * V), d2(3 * V);
+    for(std::size_t j = 0; j < 3 * V; ++j) d[j] = MSC::internal::lossless_difference(x[j], p[j]);
+    MSC_CHECK(d[0] == 0xFEFFFFFFLL && d[1] == -0xFEFFFFFFLL);
+    const std::vector<std::uint8_t> chunk = MSC::internal::encode_lossless_chunk(adj, d.data(), V, 1);
+    MSC::internal::decode_lossless_chunk(adj, chunk.data(), chunk.size(), V, 1, d2.data());
+    MSC_CHECK(d == d2);
+    MSC::internal::reconstruct_lossless_frame(p.data(), d2.data(), V, back.data());
+    bool same = true;
+    for(std::size_t j = 0; j < 3 * V; ++j) same = same && std::memcmp(&x[j], &back[j], sizeof(double)) == 0;
+    MSC_CHECK(same);
+  }
+
+  // Double input that float32 cannot hold is refused in lossless mode, coded in lossy mode.
+  MSC::Mesh_sequence doubles = sample();
+  MSC_CHECK_THROWS(encode_lossless(doubles, clusters), MSC::Invalid_input_error, "float32");
+  MSC_CHECK(!encode_with(doubles, clusters, 6.0).empty());
+
+  // Corruption of a lossless stream is caught.
+  for(std::size_t i = 40; i < a.size(); i += a.size() / 37) {
+    std::string bad = a;
+    bad[i] = char(bad[i] ^ 0x10);
+    MSC_CHECK_THROWS(decode_string(bad), MSC::Corrupted_stream_error, "");
+  }
+}
+
 MSC_TEST_CASE("the default segmentation runs when no cluster map is given")
 {
   const MSC::Mesh_sequence seq = MSC::examples::make_sample_sequence(3, 12);
@@ -432,6 +548,37 @@ MSC_TEST_CASE("data/rate control and round trips on the shared sequences, 2 to 1
       MSC_CHECK(kg < previous_kg);
       previous_kg = kg;
     }
+  }
+}
+
+MSC_TEST_CASE("data/lossless round trips of the shared sequences are bit-exact and smaller than raw float32")
+{
+  const std::filesystem::path dir = msc_test::require_data_dir();
+  for(const std::string name : {"cow", "dance", "chicken_crossing", "horse_gallop", "samba"}) {
+    const std::string obj = (dir / name / (name + "_frame0000.obj")).string();
+    if(!std::filesystem::exists(obj)) continue;
+    std::vector<std::string> pc2;
+    if(name == "dance") pc2 = {(dir / "dance/dance_part1.pc2").string(), (dir / "dance/dance_part2.pc2").string()};
+    else pc2 = {(dir / name / (name + ".pc2")).string()};
+    const MSC::Mesh_sequence seq = MSC::IO::read_mesh_sequence(obj, pc2);
+    Surface_mesh sm;
+    MSC::IO::read_reference_mesh(obj, sm);
+    // A cheap caller-given segmentation (octants) keeps the test short; the size table of
+    // the user manual uses the default segmentation.
+    std::vector<std::size_t> clusters(seq.number_of_vertices());
+    for(std::size_t v = 0; v < clusters.size(); ++v) {
+      const auto p = seq.position(0, v);
+      clusters[v] = (p[0] > 0 ? 1 : 0) + (p[1] > 0 ? 2 : 0) + (p[2] > 0 ? 4 : 0);
+    }
+    CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+      sm, MSC::parameters::lossless(true, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters))));
+    std::ostringstream os;
+    encoder.encode(seq, os);
+    const CGAL::Mesh_sequence_decoder decoder(to_bytes(os.str()));
+    const std::size_t raw = 12 * seq.number_of_vertices() * seq.number_of_frames();
+    std::cout << "  " << name << ": lossless " << os.str().size() << " bytes, raw float32 " << raw << " bytes" << std::endl;
+    MSC_CHECK(same_float32_bits(seq, decoder.decode()));
+    MSC_CHECK(os.str().size() < raw);
   }
 }
 

@@ -1,8 +1,9 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// mesh_sequence_codec decode IN -o OUT.pc2 [--mesh-out REF.obj] [--first N --last M] [--json]
-// Decompresses a stream into a PC2 cache (and the reference mesh).
+// mesh_sequence_codec decode IN -o OUT.pc2 [--mesh-out REF.obj] [--frames I:J | --first N --last M] [--json]
+// Decompresses a stream into a PC2 cache (and the reference mesh); --frames I:J decodes frames
+// I to J inclusive only (random access: the residuals of the other frames are not decoded).
 
 #ifndef MESH_SEQUENCE_CODEC_DECODE_H
 #define MESH_SEQUENCE_CODEC_DECODE_H
@@ -12,6 +13,8 @@
 #include <CGAL/Mesh_sequence_decoder.h>
 
 #include <fstream>
+#include <tuple>
+#include <utility>
 
 namespace mesh_sequence_codec {
 
@@ -27,22 +30,45 @@ inline CGAL::Mesh_sequence_decoder open_compressed(const std::string& input)
   }
 }
 
+/// Parses "I:J" (frames I to J, inclusive), "I" (frame I) or "I:" (I to the last frame) of a
+/// sequence of `F` frames into a half-open range; an empty range or one past the end is an error.
+inline std::pair<std::size_t, std::size_t> parse_frame_range(const std::string& text, std::size_t F)
+{
+  auto number = [&](const std::string& s) {
+    if(s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 9)
+      throw MSC::Invalid_input_error("--frames " + text + ": expected I:J, I or I: with non-negative frame numbers");
+    return std::size_t(std::stoul(s));
+  };
+  const std::size_t colon = text.find(':');
+  const std::size_t i = number(text.substr(0, colon));
+  const std::size_t j = colon == std::string::npos ? i
+                        : colon + 1 == text.size()   ? (F == 0 ? 0 : F - 1)
+                                                     : number(text.substr(colon + 1));
+  if(i > j || j >= F)
+    throw MSC::Invalid_input_error("--frames " + text + ": frames " + std::to_string(i) + " to " + std::to_string(j)
+                                   + " (inclusive) are not within the stream's frames 0 to " + std::to_string(F - 1));
+  return {i, j + 1};
+}
+
 inline int run_decode(int argc, char** argv)
 {
   CLI::App app("Decompresses a stream of mesh_sequence_codec encode", "mesh_sequence_codec decode");
-  std::string input, output, mesh_out;
+  std::string input, output, mesh_out, frame_range;
   std::size_t first = 0, last = 0;
   bool as_json = false;
   app.add_option("input", input, "the compressed file")->required();
   app.add_option("-o,--output", output, "the PC2 file to write (all frames, or --first..--last)")->required();
   app.add_option("--mesh-out", mesh_out, "also write the reference mesh (connectivity and frame 0) as OBJ");
-  app.add_option("--first", first, "first frame to decode (default 0)");
-  app.add_option("--last", last, "one past the last frame to decode (default: the number of frames)");
+  CLI::Option* range_option =
+    app.add_option("--frames", frame_range, "frames to decode, I:J (I to J inclusive), I (one frame) or I: (I to the end)");
+  app.add_option("--first", first, "first frame to decode (default 0)")->excludes(range_option);
+  app.add_option("--last", last, "one past the last frame to decode (default: the number of frames)")->excludes(range_option);
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
     const Stopwatch clock;
     const CGAL::Mesh_sequence_decoder decoder = open_compressed(input);
-    const std::size_t end = last == 0 ? decoder.number_of_frames() : last;
+    std::size_t end = last == 0 ? decoder.number_of_frames() : last;
+    if(!frame_range.empty()) std::tie(first, end) = parse_frame_range(frame_range, decoder.number_of_frames());
     MSC::Mesh_sequence seq;
     try {
       seq = decoder.decode_frames(first, end);
@@ -61,6 +87,8 @@ inline int run_decode(int argc, char** argv)
     out["vertices"] = seq.number_of_vertices();
     out["frames"] = seq.number_of_frames();
     out["first_frame"] = first;
+    out["last_frame"] = end - 1;
+    out["lossless"] = decoder.lossless();
     out["bytes"] = decoder.size_in_bytes();
     out["bpvf"] = decoder.bpvf();
     out["decode_seconds"] = decode_seconds;

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// mesh_sequence_codec encode --mesh REF --frames A.pc2 [A2.pc2 ...] -o OUT --bpvf R [--clusters K] [--json]
-// Compresses a sequence at a target rate.
+// mesh_sequence_codec encode --mesh REF --frames A.pc2 [A2.pc2 ...] -o OUT (--bpvf R | --lossless) [--clusters K] [--json]
+// Compresses a sequence at a target rate, or losslessly (float32 coordinates bit for bit).
 
 #ifndef MESH_SEQUENCE_CODEC_ENCODE_H
 #define MESH_SEQUENCE_CODEC_ENCODE_H
@@ -30,17 +30,24 @@ inline int run_encode(int argc, char** argv)
   std::vector<std::string> frames;
   double rate = 0;
   unsigned clusters = 30, reference_bits = 12, side_bits = 12;
-  bool as_json = false;
+  bool as_json = false, lossless = false;
   app.add_option("--mesh", mesh, "reference mesh (OBJ/OFF/PLY): connectivity and vertex order")->required();
   app.add_option("--frames", frames, "the frames, frame 0 first: PC2 caches (concatenated) or one mesh file per frame")
     ->required();
   app.add_option("-o,--output", output, "the compressed file to write")->required();
-  app.add_option("--bpvf", rate, "target rate in bits per vertex per frame, every bit counted")->required();
+  CLI::Option* bpvf_option = app.add_option("--bpvf", rate, "target rate in bits per vertex per frame, every bit counted");
+  CLI::Option* lossless_option =
+    app.add_flag("--lossless", lossless, "lossless: the decoded frames are the input's float32 coordinates bit for bit "
+                                         "(no rate target)");
+  bpvf_option->excludes(lossless_option);
   app.add_option("--clusters", clusters, "number of clusters of the segmentation (default 30)");
   app.add_option("--reference-bits", reference_bits, "quantization bits of frame 0 (default 12)");
   app.add_option("--side-bits", side_bits, "quantization bits of transforms and weights (default 12)");
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
+    if(!lossless && bpvf_option->count() == 0)
+      throw MSC::Invalid_input_error("one of --bpvf R or --lossless is required");
+    if(lossless) rate = 6; // recorded in the stream, unused
     const Stopwatch clock;
     Mesh sm;
     MSC::IO::read_reference_mesh(mesh, sm);
@@ -57,7 +64,7 @@ inline int run_encode(int argc, char** argv)
       sm, MSC::parameters::target_bpvf(rate, MSC::parameters::number_of_clusters(
         clusters, MSC::parameters::reference_quantization_bits(
           reference_bits, MSC::parameters::side_information_quantization_bits(
-            side_bits, MSC::parameters::progress_callback(progress))))));
+            side_bits, MSC::parameters::lossless(lossless, MSC::parameters::progress_callback(progress)))))));
     std::ostringstream os;
     MSC::Mesh_sequence_encoding_statistics s;
     try {
@@ -75,7 +82,8 @@ inline int run_encode(int argc, char** argv)
     out["frames"] = s.number_of_frames;
     out["clusters"] = s.number_of_clusters;
     out["bytes"] = s.bytes;
-    out["target_bpvf"] = s.target_bpvf;
+    out["lossless"] = lossless;
+    out["target_bpvf"] = lossless ? json(nullptr) : json(s.target_bpvf);
     out["bpvf"] = s.bpvf;
     out["bpvf_without_frame0"] = s.bpvf_without_frame0;
     out["minimum_bpvf"] = s.minimum_bpvf;
@@ -95,8 +103,10 @@ inline int run_encode(int argc, char** argv)
     if(as_json) {
       std::cout << out.dump() << std::endl;
     } else {
-      std::cout << "wrote " << output << ": " << s.bytes << " bytes, " << s.bpvf << " bpvf (target " << s.target_bpvf
-                << "; " << s.bpvf_without_frame0 << " without frame 0)\n"
+      std::cout << "wrote " << output << ": " << s.bytes << " bytes, " << s.bpvf << " bpvf (";
+      if(lossless) std::cout << "lossless";
+      else std::cout << "target " << s.target_bpvf;
+      std::cout << "; " << s.bpvf_without_frame0 << " without frame 0)\n"
                 << "KG error " << s.kg_error << " %, RMSE " << s.rmse << ", " << s.number_of_clusters << " clusters\n"
                 << "sections:";
       for(const auto& p : s.section_bytes) std::cout << " " << p.first << " " << p.second;

@@ -31,6 +31,7 @@ inline int run_info(int argc, char** argv)
     out["reference_bits"] = d.reference_quantization_bits();
     out["side_information_bits"] = d.side_information_quantization_bits();
     out["residual_coder"] = d.residual_coder_name();
+    out["lossless"] = d.lossless();
     out["target_bpvf"] = d.target_bpvf();
     out["bpvf"] = d.bpvf();
     json sections = json::object();
@@ -44,8 +45,10 @@ inline int run_info(int argc, char** argv)
                 << d.number_of_frames() << " frames, " << d.number_of_clusters() << " clusters\n"
                 << "  quantization: reference " << d.reference_quantization_bits() << " bits, side information "
                 << d.side_information_quantization_bits() << " bits; residual coder " << d.residual_coder_name()
-                << " (id " << d.residual_coder() << "); target " << d.target_bpvf() << " bpvf\n"
-                << "  sections:\n";
+                << " (id " << d.residual_coder() << ")";
+      if(d.lossless()) std::cout << "; lossless\n";
+      else std::cout << "; target " << d.target_bpvf() << " bpvf\n";
+      std::cout << "  sections:\n";
       for(const auto& s : d.sections()) std::cout << "    " << s.name << "\t" << s.bytes << " bytes\n";
       std::cout << std::flush;
     }

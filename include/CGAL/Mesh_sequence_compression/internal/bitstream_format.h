@@ -69,7 +69,13 @@ inline const char* section_name(std::uint8_t id)
 
 /// Residual coders a stream may use (stored in the header).
 enum Residual_coder_id : std::uint8_t {
-  context_adaptive_residual_coder = 1 ///< spatial-context adaptive binary arithmetic coding
+  context_adaptive_residual_coder = 1, ///< spatial-context adaptive binary arithmetic coding
+  lossless_float_residual_coder = 2    ///< float32 prediction errors, exact (lossless mode)
+};
+
+/// Bits of the header's flags.
+enum Stream_flag : std::uint8_t {
+  lossless_stream_flag = 1 ///< every coordinate decodes to the input's float32 value exactly
 };
 
 struct Section_entry
@@ -206,8 +212,12 @@ inline Stream_header read_stream_header(const std::uint8_t* data, std::size_t si
            + std::to_string(h.number_of_vertices) + " vertices can have");
   if(h.reference_bits < 4 || h.reference_bits > 24 || h.side_information_bits < 4 || h.side_information_bits > 24)
     b.fail("quantization bits out of [4, 24]");
-  if(h.residual_coder != context_adaptive_residual_coder)
+  if(h.residual_coder != context_adaptive_residual_coder && h.residual_coder != lossless_float_residual_coder)
     b.fail("unknown residual coder id " + std::to_string(h.residual_coder) + " (a newer encoder?)");
+  if((h.flags & ~std::uint8_t(lossless_stream_flag)) != 0)
+    b.fail("unknown flags " + std::to_string(h.flags) + " (a newer encoder?)");
+  if(((h.flags & lossless_stream_flag) != 0) != (h.residual_coder == lossless_float_residual_coder))
+    b.fail("the lossless flag and the residual coder disagree");
   const std::uint64_t n = b.read_count(16, "number of sections");
   std::uint64_t offset = h.header_bytes;
   for(std::uint64_t i = 0; i < n; ++i) {

@@ -12,6 +12,7 @@
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
 #include <CGAL/Mesh_sequence_compression/internal/bitstream_format.h>
 #include <CGAL/Mesh_sequence_compression/internal/key_vector_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/lossless_residual_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/motion_model.h>
 #include <CGAL/Mesh_sequence_compression/internal/rate_control.h>
 #include <CGAL/Mesh_sequence_compression/internal/reference_frame_coding.h>
@@ -83,6 +84,7 @@ struct Encoder_settings
   double target_bpvf = 6;
   unsigned threads = 2;
   double rounding = 0.4; // residual quantizer rounding offset: a small dead zone (see quantize_residual)
+  bool lossless = false;  // residual coder 2, every frame exact; no rate control
   std::function<void(const char*, double)> progress;
 };
 
@@ -131,6 +133,20 @@ inline void check_sequence_for_encoding(const Mesh_sequence& seq, const char* wh
     if(!std::isfinite(c[i]))
       throw Invalid_input_error(w + ": frame " + std::to_string(i / (3 * seq.number_of_vertices())) + ", vertex "
                                 + std::to_string((i / 3) % seq.number_of_vertices()) + " has a non-finite coordinate");
+}
+
+/// Lossless mode codes float32 coordinates bit for bit; a coordinate that is not a float32
+/// value (double input) is refused rather than silently rounded.
+inline void check_float32_for_lossless(const Mesh_sequence& seq, const char* what)
+{
+  const std::vector<double>& c = seq.coordinates();
+  for(std::size_t i = 0; i < c.size(); ++i)
+    if(!is_float32(c[i]))
+      throw Invalid_input_error(std::string(what) + ": lossless mode codes float32 coordinates exactly, but frame "
+                                + std::to_string(i / (3 * seq.number_of_vertices())) + ", vertex "
+                                + std::to_string((i / 3) % seq.number_of_vertices())
+                                + " has a coordinate that is not a float32 value (double input is not supported "
+                                  "losslessly; round it to float32 first)");
 }
 
 /// Frame i >= 1 from its prediction and quantized residuals; the decoder and the encoder
@@ -186,6 +202,66 @@ inline std::vector<std::uint8_t> encode_sequence(const Mesh_sequence& seq, const
   const std::vector<std::uint8_t> weights = encode_weights(m, adj);
   clock.lap("weights");
 
+  Stream_header header;
+  header.number_of_vertices = V;
+  header.number_of_frames = F;
+  header.number_of_triangles = seq.number_of_triangles();
+  header.number_of_clusters = K;
+  header.reference_bits = static_cast<std::uint8_t>(settings.reference_bits);
+  header.side_information_bits = static_cast<std::uint8_t>(settings.side_information_bits);
+  header.residual_coder = settings.lossless ? lossless_float_residual_coder : context_adaptive_residual_coder;
+  header.flags = settings.lossless ? std::uint8_t(lossless_stream_flag) : std::uint8_t(0);
+  header.target_bpvf = settings.target_bpvf;
+  for(std::uint8_t id : {reference_mesh_section, key_vector_section, transforms_section, weights_section, residuals_section}) {
+    Section_entry e;
+    e.id = id;
+    header.sections.push_back(e);
+  }
+  auto finish_stream = [&](const std::vector<std::uint8_t>& section) {
+    progress("writing", 0);
+    const std::vector<const std::vector<std::uint8_t>*> payloads = {&reference, &keys, &transforms, &weights, &section};
+    std::vector<std::uint8_t> stream = write_stream(header, payloads);
+    stats.bytes = stream.size();
+    stats.section_bytes.clear();
+    stats.section_bytes.emplace_back("header", std::size_t(header.header_bytes));
+    for(const Section_entry& s : header.sections) stats.section_bytes.emplace_back(section_name(s.id), std::size_t(s.length));
+    const std::uint64_t total_bits = 8 * std::uint64_t(stream.size());
+    stats.bpvf = bpvf(total_bits, V, F);
+    stats.bpvf_without_frame0 = bpvf_without_frame0(total_bits, 8 * std::uint64_t(reference.size()), V, F);
+    stats.reference_bits_per_vertex = 8.0 * double(reference.size()) / double(V);
+    return stream;
+  };
+
+  if(settings.lossless) {
+    // Every frame, frame 0 included (predicted by its dequantized positions), against the
+    // float32 rounding of its prediction; no rate control (the target is ignored).
+    progress("prediction", 0);
+    std::vector<std::int64_t> d(3 * V * F);
+    std::vector<double> p(3 * V);
+    for(std::size_t i = 0; i < F; ++i) {
+      if(i == 0) p = frame0;
+      else predict_frame(m, frame0.data(), i, p.data());
+      const double* x = seq.frame(i);
+      std::int64_t* di = d.data() + 3 * V * i;
+      for(std::size_t j = 0; j < 3 * V; ++j) di[j] = lossless_difference(x[j], p[j]);
+    }
+    clock.lap("prediction");
+    progress("residuals", 0);
+    const std::size_t G = default_frames_per_chunk(V);
+    const double unit[3] = {1, 1, 1};
+    const std::vector<std::uint8_t> section =
+      write_residual_section(unit, G, encode_lossless_chunks(adj, d.data(), V, F, G, settings.threads));
+    stats.rate_control_iterations = 0;
+    clock.lap("residuals");
+    std::vector<std::uint8_t> stream = finish_stream(section);
+    stats.minimum_bpvf = stats.bpvf;
+    stats.kg_error = 0;
+    stats.rmse = 0;
+    clock.lap("writing");
+    progress("done", 1);
+    return stream;
+  }
+
   // Prediction errors of frames 1..F-1, from the dequantized model (closed loop).
   progress("prediction", 0);
   const std::size_t coded = F - 1, n = 3 * V * coded;
@@ -205,20 +281,6 @@ inline std::vector<std::uint8_t> encode_sequence(const Mesh_sequence& seq, const
 
   // Rate control on the real coded size.
   progress("rate control", 0);
-  Stream_header header;
-  header.number_of_vertices = V;
-  header.number_of_frames = F;
-  header.number_of_triangles = seq.number_of_triangles();
-  header.number_of_clusters = K;
-  header.reference_bits = static_cast<std::uint8_t>(settings.reference_bits);
-  header.side_information_bits = static_cast<std::uint8_t>(settings.side_information_bits);
-  header.residual_coder = context_adaptive_residual_coder;
-  header.target_bpvf = settings.target_bpvf;
-  for(std::uint8_t id : {reference_mesh_section, key_vector_section, transforms_section, weights_section, residuals_section}) {
-    Section_entry e;
-    e.id = id;
-    header.sections.push_back(e);
-  }
   const std::size_t fixed_bytes = reference.size() + keys.size() + transforms.size() + weights.size();
   // Bytes of the stream for a given residual section; the header's size depends on the
   // section lengths (varints), so it is counted as write_stream() writes it.
@@ -283,17 +345,7 @@ inline std::vector<std::uint8_t> encode_sequence(const Mesh_sequence& seq, const
   clock.lap("rate_control");
 
   // The stream.
-  progress("writing", 0);
-  const std::vector<const std::vector<std::uint8_t>*> payloads = {&reference, &keys, &transforms, &weights, &section};
-  std::vector<std::uint8_t> stream = write_stream(header, payloads);
-  stats.bytes = stream.size();
-  stats.section_bytes.clear();
-  stats.section_bytes.emplace_back("header", std::size_t(header.header_bytes));
-  for(const Section_entry& s : header.sections) stats.section_bytes.emplace_back(section_name(s.id), std::size_t(s.length));
-  const std::uint64_t total_bits = 8 * std::uint64_t(stream.size());
-  stats.bpvf = bpvf(total_bits, V, F);
-  stats.bpvf_without_frame0 = bpvf_without_frame0(total_bits, 8 * std::uint64_t(reference.size()), V, F);
-  stats.reference_bits_per_vertex = 8.0 * double(reference.size()) / double(V);
+  std::vector<std::uint8_t> stream = finish_stream(section);
 
   // The encoder's own measure of the distortion: the decoder's reconstruction, exactly.
   Mesh_sequence decoded(V, seq.triangles());
