@@ -103,8 +103,13 @@ inline MSC::Mesh_sequence decode_grid_temporal(const std::uint8_t* data, std::si
     const std::int32_t* p1 = c - 3 * V;
     const std::int32_t* p2 = f >= 2 ? c - 6 * V : nullptr;
     for(std::size_t i = 0; i < 3 * V; ++i) {
-      const std::int32_t pred = p2 ? 2 * p1[i] - p2[i] : p1[i];
-      c[i] = pred + dec.decode_signed(p2 ? second[i % 3] : first[i % 3]);
+      const std::int64_t pred = p2 ? 2 * std::int64_t(p1[i]) - p2[i] : std::int64_t(p1[i]);
+      const std::int64_t value = pred + dec.decode_signed(p2 ? second[i % 3] : first[i % 3]);
+      if(value < INT32_MIN || value > INT32_MAX) {
+        dec.check("grid temporal frames");
+        throw CGAL::Mesh_sequence_compression::Corrupted_stream_error("grid temporal frames: value out of range");
+      }
+      c[i] = static_cast<std::int32_t>(value);
     }
   }
   dec.check("grid temporal frames");

@@ -300,7 +300,10 @@ inline void decode_transforms(Motion_model& m, const double* frame0, const std::
   set_cluster_geometry(m, frame0);
   const unsigned order = r.read_u8();
   if(order != 1 && order != 2) r.fail("unknown transform predictor " + std::to_string(order));
-  check_work_bound(std::uint64_t(m.F - 1) * m.K * 12, r.remaining(), "transforms");
+  // Each entry costs at least one adaptive-integer bucket symbol (>= ~0.0014 bit), so far
+  // fewer than 2^13 entries fit in a byte: bound the allocation by the section's size.
+  if(std::uint64_t(m.F - 1) * m.K * 12 > (std::uint64_t(r.remaining()) + 8) * 8192)
+    r.fail("more transform entries than the section can hold");
   m.q_transforms.assign(m.F * m.K * 12, 0);
   m.transforms.assign(m.F * m.K * 12, 0.0);
   m.set_identity_frame0();
@@ -320,6 +323,7 @@ inline void decode_transforms(Motion_model& m, const double* frame0, const std::
         m.q_transforms[(i * m.K + k) * 12 + j] = static_cast<std::int32_t>(v);
       }
     m.dequantize_transforms(i);
+    if(dec.failed()) dec.check("transforms"); // past the end: stop at once
   }
   dec.check("transforms");
 }

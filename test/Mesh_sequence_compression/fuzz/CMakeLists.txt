@@ -1,0 +1,44 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The decoder fuzzer (MSC_FUZZ=ON, clang++ only): fuzz_decoder (libFuzzer + ASan + UBSan),
+# make_seed_corpus and its output seed_corpus/ (valid streams of the shipped sample, made at
+# build time, never stored), and a CTest replaying the seeds and the stored regressions.
+#
+#   cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DMSC_FUZZ=ON
+#   cmake --build build/fuzz --target fuzz_decoder fuzz_seed_corpus
+#   build/fuzz/test/Mesh_sequence_compression/fuzz/fuzz_decoder -rss_limit_mb=2048 -malloc_limit_mb=512 \
+#     -timeout=10 -max_total_time=60 CORPUS_DIR build/fuzz/test/Mesh_sequence_compression/fuzz/seed_corpus
+
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "MSC_FUZZ=ON needs clang++ (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
+
+# The decoder keeps its checks (CGAL preconditions, asserts): no NDEBUG.
+foreach(flags CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO CMAKE_CXX_FLAGS_MINSIZEREL)
+  string(REPLACE "-DNDEBUG" "" ${flags} "${${flags}}")
+endforeach()
+
+set(msc_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+add_executable(fuzz_decoder fuzz_decoder.cpp)
+target_link_libraries(fuzz_decoder PRIVATE CGAL::Mesh_sequence_compression)
+target_compile_options(fuzz_decoder PRIVATE ${msc_fuzz_flags})
+target_link_options(fuzz_decoder PRIVATE ${msc_fuzz_flags})
+
+add_executable(make_seed_corpus make_seed_corpus.cpp)
+target_link_libraries(make_seed_corpus PRIVATE CGAL::Mesh_sequence_compression)
+target_include_directories(make_seed_corpus PRIVATE ${PROJECT_SOURCE_DIR}/examples/Mesh_sequence_compression)
+
+set(MSC_FUZZ_SEED_DIR ${CMAKE_CURRENT_BINARY_DIR}/seed_corpus)
+add_custom_command(OUTPUT ${MSC_FUZZ_SEED_DIR}/.stamp
+                   COMMAND ${CMAKE_COMMAND} -E rm -rf ${MSC_FUZZ_SEED_DIR}
+                   COMMAND make_seed_corpus ${MSC_FUZZ_SEED_DIR}
+                   COMMAND ${CMAKE_COMMAND} -E touch ${MSC_FUZZ_SEED_DIR}/.stamp
+                   DEPENDS make_seed_corpus
+                   COMMENT "Writing the decoder fuzzer's seed corpus")
+add_custom_target(fuzz_seed_corpus ALL DEPENDS ${MSC_FUZZ_SEED_DIR}/.stamp)
+
+# Every seed and every stored reproducer of a finding (regressions/, one small .msc file each)
+# decodes without a finding: with -runs=0, libFuzzer runs the inputs of the folders once and
+# fails on a finding.
+add_test(NAME fuzz_decoder_replay
+         COMMAND fuzz_decoder -rss_limit_mb=2048 -malloc_limit_mb=512 -timeout=30 -runs=0
+                 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/replay- ${MSC_FUZZ_SEED_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
