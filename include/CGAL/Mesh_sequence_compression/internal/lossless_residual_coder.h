@@ -24,6 +24,7 @@
 
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
 #include <CGAL/Mesh_sequence_compression/internal/Range_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/residual_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/vertex_adjacency.h>
 
 #include <algorithm>
@@ -159,23 +160,9 @@ inline std::vector<std::vector<std::uint8_t> > encode_lossless_chunks(const Vert
                                                                       std::size_t V, std::size_t frames,
                                                                       std::size_t frames_per_chunk, unsigned threads)
 {
-  const std::size_t C = (frames + frames_per_chunk - 1) / frames_per_chunk;
-  std::vector<std::vector<std::uint8_t> > chunks(C);
-  auto work = [&](std::size_t first, std::size_t step) {
-    for(std::size_t c = first; c < C; c += step) {
-      const std::size_t f0 = c * frames_per_chunk, f1 = (std::min)(frames, f0 + frames_per_chunk);
-      chunks[c] = encode_lossless_chunk(adj, d + 3 * V * f0, V, f1 - f0);
-    }
-  };
-  threads = (std::max)(1u, (std::min)(threads, unsigned(C)));
-  if(threads == 1) work(0, 1);
-  else {
-    std::vector<std::thread> pool;
-    for(unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
-    work(0, threads);
-    for(std::thread& t : pool) t.join();
-  }
-  return chunks;
+  return encode_chunks_in_parallel(frames, frames_per_chunk, threads, [&](std::size_t f0, std::size_t n) {
+    return encode_lossless_chunk(adj, d + 3 * V * f0, V, n);
+  });
 }
 
 /// The difference coded for the float32 value `x` predicted by `p`.

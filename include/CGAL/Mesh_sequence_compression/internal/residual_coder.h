@@ -157,17 +157,19 @@ inline std::size_t default_frames_per_chunk(std::size_t V)
   return (std::max)(std::size_t(1), (std::size_t(1) << 14) / coords + ((std::size_t(1) << 14) % coords != 0));
 }
 
-/// The coded chunks of `values` ((F-1) frames of 3 V), in parallel on up to `threads` threads.
-inline std::vector<std::vector<std::uint8_t> > encode_residual_chunks(const Vertex_adjacency& adj, const std::int32_t* values,
-                                                                      std::size_t V, std::size_t coded_frames,
-                                                                      std::size_t frames_per_chunk, unsigned threads)
+/// Runs `encode_chunk(first_frame, number_of_frames)` for each chunk of `frames_per_chunk`
+/// of `frames` frames, in parallel on up to `threads` threads; chunks are independent
+/// streams, so the bytes do not depend on the thread count.
+template <typename EncodeChunk>
+std::vector<std::vector<std::uint8_t> > encode_chunks_in_parallel(std::size_t frames, std::size_t frames_per_chunk,
+                                                                  unsigned threads, const EncodeChunk& encode_chunk)
 {
-  const std::size_t C = (coded_frames + frames_per_chunk - 1) / frames_per_chunk;
+  const std::size_t C = (frames + frames_per_chunk - 1) / frames_per_chunk;
   std::vector<std::vector<std::uint8_t> > chunks(C);
   auto work = [&](std::size_t first, std::size_t step) {
     for(std::size_t c = first; c < C; c += step) {
-      const std::size_t f0 = c * frames_per_chunk, f1 = (std::min)(coded_frames, f0 + frames_per_chunk);
-      chunks[c] = encode_residual_chunk(adj, values + 3 * V * f0, V, f1 - f0);
+      const std::size_t f0 = c * frames_per_chunk, f1 = (std::min)(frames, f0 + frames_per_chunk);
+      chunks[c] = encode_chunk(f0, f1 - f0);
     }
   };
   threads = (std::max)(1u, (std::min)(threads, unsigned(C)));
@@ -179,6 +181,16 @@ inline std::vector<std::vector<std::uint8_t> > encode_residual_chunks(const Vert
     for(std::thread& t : pool) t.join();
   }
   return chunks;
+}
+
+/// The coded chunks of `values` ((F-1) frames of 3 V), in parallel on up to `threads` threads.
+inline std::vector<std::vector<std::uint8_t> > encode_residual_chunks(const Vertex_adjacency& adj, const std::int32_t* values,
+                                                                      std::size_t V, std::size_t coded_frames,
+                                                                      std::size_t frames_per_chunk, unsigned threads)
+{
+  return encode_chunks_in_parallel(coded_frames, frames_per_chunk, threads, [&](std::size_t f0, std::size_t n) {
+    return encode_residual_chunk(adj, values + 3 * V * f0, V, n);
+  });
 }
 
 inline std::vector<std::uint8_t> write_residual_section(const double step[3], std::size_t frames_per_chunk,
