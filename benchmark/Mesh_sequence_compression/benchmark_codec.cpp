@@ -10,8 +10,13 @@
 // MSC_DATA_DIR; with --sample the shipped sample too) and each target rate: the achieved
 // rate (with and without frame 0), its deviation from the target, the KG error and RMSE of
 // the decoded sequence (computed here from the decoder's output), the encode time per stage,
-// and the decode throughput in vertex-frames per second on one core. With --rmse, the
-// per-frame RMSE too.
+// and the decode throughput in vertex-frames per second on one core, two ways: "streaming",
+// every frame decoded into one reused caller buffer (what a player does; best of 5 runs), and
+// "decode()", the whole sequence into a new Mesh_sequence (which adds the first touch of
+// 24 bytes per vertex-frame of fresh memory, costly on virtual machines; best of 3).
+// Side information (reference mesh, key vector, weights) is decoded once before timing;
+// transforms and residuals are timed (a fresh decoder each run). With --rmse, the per-frame
+// RMSE too.
 
 #include "sample_sequence.h"
 
@@ -23,6 +28,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -48,6 +54,8 @@ std::vector<std::string> split(const std::string& s)
   while(std::getline(ss, item, ',')) if(!item.empty()) out.push_back(item);
   return out;
 }
+
+std::vector<std::uint8_t> to_bytes(const std::string& s) { return std::vector<std::uint8_t>(s.begin(), s.end()); }
 
 double seconds_since(std::chrono::steady_clock::time_point t)
 {
@@ -81,12 +89,25 @@ void run(const std::string& name, const Surface_mesh& sm, const MSC::Mesh_sequen
     }
     const std::string bytes = os.str();
     std::istringstream is(bytes);
-    CGAL::Mesh_sequence_decoder decoder(is);
-    if(r == 0) clusters_of = decoder.key_vector();
-    decoder.decode_frames(0, 1); // side information decoded once, outside the timing
-    const auto t0 = std::chrono::steady_clock::now();
-    const MSC::Mesh_sequence decoded = decoder.decode();
-    const double decode_seconds = seconds_since(t0);
+    MSC::Mesh_sequence decoded;
+    double decode_seconds = 1e300, stream_seconds = 1e300;
+    std::vector<double> buffer(3 * V);
+    for(int run = 0; run < 5; ++run) {
+      CGAL::Mesh_sequence_decoder decoder(to_bytes(bytes));
+      if(r == 0) clusters_of = decoder.key_vector();
+      decoder.decode_frames(0, 1); // reference mesh, key vector, weights: outside the timing
+      const auto t0 = std::chrono::steady_clock::now();
+      for(std::size_t f = 0; f < F; ++f) decoder.decode_frames(f, f + 1, buffer.data());
+      stream_seconds = std::min(stream_seconds, seconds_since(t0));
+    }
+    for(int run = 0; run < 3; ++run) {
+      CGAL::Mesh_sequence_decoder decoder(to_bytes(bytes));
+      decoder.decode_frames(0, 1);
+      const auto t0 = std::chrono::steady_clock::now();
+      MSC::Mesh_sequence all = decoder.decode();
+      decode_seconds = std::min(decode_seconds, seconds_since(t0));
+      decoded = std::move(all);
+    }
     const double kg = MSC::kg_error(seq, decoded);
     const std::vector<double> rmse = MSC::rmse_per_frame(seq, decoded);
     double rmin = rmse[1], rmax = rmse[1];
@@ -103,8 +124,21 @@ void run(const std::string& name, const Surface_mesh& sm, const MSC::Mesh_sequen
     std::cout << "  encode " << s.total_seconds << " s:";
     for(const auto& p : s.seconds) std::cout << " " << p.first << " " << p.second;
     std::cout << std::endl;
-    std::cout << "  decode " << decode_seconds << " s: " << double(V) * double(F) / decode_seconds / 1e6
-              << " M vertex-frames/s" << std::endl;
+    // Baseline in the same run: writing as many fresh bytes with no decoding at all.
+    double fill_seconds = 1e300;
+    for(int run = 0; run < 3; ++run) {
+      const auto t0 = std::chrono::steady_clock::now();
+      std::vector<double> fresh;
+      fresh.reserve(3 * V * F);
+      for(std::size_t f = 0; f < F; ++f) fresh.insert(fresh.end(), buffer.begin(), buffer.end());
+      fill_seconds = std::min(fill_seconds, seconds_since(t0));
+      if(fresh.size() != 3 * V * F) std::abort();
+    }
+    std::cout << "  decode streaming " << stream_seconds << " s: " << double(V) * double(F) / stream_seconds / 1e6
+              << " M vertex-frames/s; decode() " << decode_seconds << " s: "
+              << double(V) * double(F) / decode_seconds / 1e6 << " M vertex-frames/s (of which filling "
+              << double(3 * V * F * sizeof(double)) / 1048576.0 << " MiB of fresh memory, no decoding, alone takes "
+              << fill_seconds << " s)" << std::endl;
     if(per_frame) {
       std::cout << "  rmse per frame:";
       for(double x : rmse) std::cout << " " << x;

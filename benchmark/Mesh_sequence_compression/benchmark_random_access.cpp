@@ -6,9 +6,10 @@
 // Random access of Mesh_sequence_decoder on Dance (under DIR, default $MESH_SEQUENCE_DATA_DIR
 // or MSC_DATA_DIR; skipped when absent), coded at 6 bpvf and losslessly: the time of a full
 // decode over F (the average per-frame decode time) against the time of decoding the middle
-// frame alone, median of N runs (default 20), both with a fresh decoder ("cold": the side
-// information is decoded too) and with a decoder that has already decoded another frame
-// ("warm": side information cached, the frame's residual chunk not). Target: cold ratio <= ~2.
+// frame alone, median of N runs (default 20). "Open" is what any frame needs and a player does
+// once (header, reference mesh, key vector, weights, chunk indices); "seek" decodes one frame
+// after opening, reading only that frame's transform and residual chunks; "cold" is open +
+// seek with a fresh decoder. Target: seek ratio <= ~2.
 
 #include <CGAL/Mesh_sequence_decoder.h>
 #include <CGAL/Mesh_sequence_encoder.h>
@@ -44,41 +45,54 @@ double median(std::vector<double> v)
 
 void measure(const char* label, const std::vector<std::uint8_t>& bytes, std::size_t runs)
 {
-  std::vector<double> full, cold, warm, side;
-  std::size_t F = 0;
+  std::vector<double> open, full, seek, cold, warm;
+  std::size_t F = 0, V = 0;
   for(std::size_t r = 0; r < runs; ++r) {
     {
+      // opening: header, reference mesh, key vector, weights and the chunk indices (what
+      // every frame needs), then all frames one after the other into one buffer
+      const auto t0 = std::chrono::steady_clock::now();
       const CGAL::Mesh_sequence_decoder d(bytes);
       F = d.number_of_frames();
-      const auto t = std::chrono::steady_clock::now();
-      const MSC::Mesh_sequence all = d.decode();
-      full.push_back(seconds_since(t) / double(F));
-      if(all.number_of_frames() != F) std::abort();
+      V = d.number_of_vertices();
+      d.key_vector();
+      open.push_back(seconds_since(t0));
+      std::vector<double> buffer(3 * V);
+      const auto t1 = std::chrono::steady_clock::now();
+      for(std::size_t f = 0; f < F; ++f) d.decode_frames(f, f + 1, buffer.data());
+      full.push_back(seconds_since(t1) / double(F));
     }
     {
       const CGAL::Mesh_sequence_decoder d(bytes);
+      d.key_vector();
+      std::vector<double> buffer(3 * V);
       const auto t = std::chrono::steady_clock::now();
-      const MSC::Mesh_sequence one = d.decode_frames(F / 2, F / 2 + 1);
-      cold.push_back(seconds_since(t));
-      if(one.number_of_frames() != 1) std::abort();
-      {
-        const CGAL::Mesh_sequence_decoder fresh(bytes);
-        const auto t3 = std::chrono::steady_clock::now();
-        fresh.key_vector(); // reference frame, key vector, transforms, weights: no residual
-        side.push_back(seconds_since(t3));
-      }
-      d.decode_frames(1, 2); // loads another chunk; the side information stays decoded
+      d.decode_frames(F / 2, F / 2 + 1, buffer.data()); // its transform and residual chunks only
+      seek.push_back(seconds_since(t));
+      d.decode_frames(1, 2, buffer.data()); // another chunk
       const auto t2 = std::chrono::steady_clock::now();
-      d.decode_frames(F / 2, F / 2 + 1);
+      d.decode_frames(F / 2 + 1, F / 2 + 2, buffer.data());
       warm.push_back(seconds_since(t2));
     }
+    {
+      std::vector<double> buffer;
+      const auto t = std::chrono::steady_clock::now();
+      const CGAL::Mesh_sequence_decoder d(bytes);
+      buffer.resize(3 * d.number_of_vertices());
+      d.decode_frames(F / 2, F / 2 + 1, buffer.data());
+      cold.push_back(seconds_since(t));
+    }
   }
-  const double avg = median(full), c = median(cold), w = median(warm), si = median(side);
-  std::cout << label << ": " << bytes.size() << " bytes, F = " << F << "\n"
-            << "  full decode / F:         " << 1e3 * avg << " ms per frame (median of " << runs << ")\n"
-            << "  frame F/2 alone, cold:   " << 1e3 * c << " ms  ratio " << c / avg << "\n"
-            << "  frame F/2 alone, warm:   " << 1e3 * w << " ms  ratio " << w / avg << "\n"
-            << "  side information alone:  " << 1e3 * si << " ms (part of the cold figure)" << std::endl;
+  const double avg = median(full), o = median(open), sk = median(seek), c = median(cold), w = median(warm);
+  std::cout << label << ": " << bytes.size() << " bytes, V = " << V << ", F = " << F << " (medians of " << runs << " runs)\n"
+            << "  open (header, reference mesh, key vector, weights, indices): " << 1e3 * o << " ms\n"
+            << "  full decode after open, per frame:                           " << 1e3 * avg << " ms\n"
+            << "  seek: frame F/2 alone after open:                            " << 1e3 * sk << " ms  ratio "
+            << sk / avg << "\n"
+            << "  frame F/2+1 after frame 1 (another chunk loaded before):     " << 1e3 * w << " ms  ratio " << w / avg
+            << "\n"
+            << "  cold: fresh decoder + frame F/2 (open included):             " << 1e3 * c << " ms  ratio " << c / avg
+            << " (= (open + seek) / per-frame)" << std::endl;
 }
 
 } // namespace

@@ -93,11 +93,11 @@ public:
   unsigned reference_quantization_bits() const { return header_.reference_bits; }
   /// returns the quantization bits of the side information.
   unsigned side_information_quantization_bits() const { return header_.side_information_bits; }
-  /// returns the identifier of the residual coder of the stream (1: context-adaptive arithmetic coder of the
-  /// quantized errors; 2: lossless float32 coder).
+  /// returns the identifier of the residual coder of the stream (3: context rANS coder of the quantized
+  /// errors; 2: lossless float32 coder).
   unsigned residual_coder() const { return header_.residual_coder; }
   /// returns the name of the residual coder of the stream.
-  std::string residual_coder_name() const { return lossless() ? "lossless-float32" : "context-adaptive"; }
+  std::string residual_coder_name() const { return lossless() ? "lossless-float32" : "context-rans"; }
   /// returns `true` if the stream is lossless: every frame decodes to the encoder's float32 input exactly.
   bool lossless() const { return (header_.flags & Mesh_sequence_compression::internal::lossless_stream_flag) != 0; }
   /// returns the rate the encoder was asked for, in bits per vertex per frame.
@@ -186,10 +186,11 @@ public:
     namespace MSCI = Mesh_sequence_compression::internal;
     check_range(first, last);
     const MSCI::Decoded_reference_frame& ref = reference();
-    const MSCI::Motion_model& m = model();
+    MSCI::Motion_model& m = model();
     const MSCI::Residual_section_index& ix = residual_index();
     const std::size_t V = number_of_vertices(), G = ix.frames_per_chunk;
-    std::vector<double> prediction(3 * V);
+    std::vector<double>& prediction = prediction_;
+    prediction.resize(3 * V);
     if(lossless()) {
       // Every frame is coded, frame 0 against the reference frame's positions.
       for(std::size_t f = first; f < last; ++f) {
@@ -197,12 +198,16 @@ public:
         const std::size_t f0 = c * G, nf = (std::min)(number_of_frames(), f0 + G) - f0;
         if(c != loaded_chunk_) {
           loaded_chunk_ = std::size_t(-1);
+          ix.chunks.check(c);
           lossless_values_.resize(3 * V * nf);
-          MSCI::decode_lossless_chunk(adjacency(), ix.chunk[c], ix.chunk_size[c], V, nf, lossless_values_.data());
+          MSCI::decode_lossless_chunk(adjacency(), ix.chunks.data[c], ix.chunks.size[c], V, nf, lossless_values_.data());
           loaded_chunk_ = c;
         }
         if(f == 0) std::copy(ref.positions.begin(), ref.positions.end(), prediction.begin());
-        else MSCI::predict_frame(m, ref.positions.data(), f, prediction.data());
+        else {
+          MSCI::decode_transform_chunk(m, f);
+          MSCI::predict_frame(m, ref.positions.data(), f, prediction.data());
+        }
         MSCI::reconstruct_lossless_frame(prediction.data(), lossless_values_.data() + 3 * V * (f - f0), V,
                                          xyz + 3 * V * (f - first));
       }
@@ -218,10 +223,13 @@ public:
       const std::size_t f0 = c * G, nf = (std::min)(number_of_frames() - 1, f0 + G) - f0;
       if(c != loaded_chunk_) {
         loaded_chunk_ = std::size_t(-1);
+        ix.chunks.check(c);
         chunk_values_.resize(3 * V * nf);
-        MSCI::decode_residual_chunk(adjacency(), ix.chunk[c], ix.chunk_size[c], V, nf, chunk_values_.data());
+        MSCI::decode_residual_chunk(residual_tables(), adjacency(), ix.chunks.data[c], ix.chunks.size[c], V, nf,
+                                    chunk_values_.data());
         loaded_chunk_ = c;
       }
+      MSCI::decode_transform_chunk(m, f);
       MSCI::predict_frame(m, ref.positions.data(), f, prediction.data());
       MSCI::reconstruct_frame(prediction.data(), chunk_values_.data() + 3 * V * (f - 1 - f0), ix.step, V, out);
     }
@@ -253,6 +261,7 @@ private:
     return p;
   }
   std::size_t length(std::uint8_t id) const { return std::size_t(header_.find(id)->length); }
+  std::size_t checked_length(std::uint8_t id) const { return std::size_t(header_.find(id)->checked); }
 
   const Mesh_sequence_compression::internal::Decoded_reference_frame& reference() const
   {
@@ -273,7 +282,7 @@ private:
     return *adjacency_;
   }
 
-  const Mesh_sequence_compression::internal::Motion_model& model() const
+  Mesh_sequence_compression::internal::Motion_model& model() const
   {
     namespace MSCI = Mesh_sequence_compression::internal;
     if(!model_) {
@@ -289,7 +298,8 @@ private:
           throw Mesh_sequence_compression::Corrupted_stream_error(
             "compressed mesh sequence: section key_vector: cluster index out of range");
       m->candidates = MSCI::cluster_neighbors(adj, m->cluster, m->K);
-      MSCI::decode_transforms(*m, reference().positions.data(), payload(MSCI::transforms_section), length(MSCI::transforms_section));
+      MSCI::read_transforms_index(*m, reference().positions.data(), payload(MSCI::transforms_section),
+                                  length(MSCI::transforms_section), checked_length(MSCI::transforms_section));
       MSCI::decode_weights(*m, adj, payload(MSCI::weights_section), length(MSCI::weights_section));
       model_ = m;
     }
@@ -301,9 +311,20 @@ private:
     namespace MSCI = Mesh_sequence_compression::internal;
     if(!residual_index_)
       residual_index_ = std::make_shared<MSCI::Residual_section_index>(
-        MSCI::read_residual_index(payload(MSCI::residuals_section), length(MSCI::residuals_section), number_of_vertices(),
+        MSCI::read_residual_index(payload(MSCI::residuals_section), length(MSCI::residuals_section),
+                                  checked_length(MSCI::residuals_section), number_of_vertices(),
                                   lossless() ? number_of_frames() : number_of_frames() - 1));
     return *residual_index_;
+  }
+
+  const Mesh_sequence_compression::internal::Residual_tables& residual_tables() const
+  {
+    namespace MSCI = Mesh_sequence_compression::internal;
+    if(!residual_tables_) {
+      const MSCI::Residual_section_index& ix = residual_index();
+      residual_tables_ = std::make_shared<MSCI::Residual_tables>(MSCI::read_residual_tables(ix.tables, ix.tables_size));
+    }
+    return *residual_tables_;
   }
 
   std::shared_ptr<std::vector<std::uint8_t> > bytes_;
@@ -313,6 +334,8 @@ private:
   mutable std::shared_ptr<Mesh_sequence_compression::internal::Vertex_adjacency> adjacency_;
   mutable std::shared_ptr<Mesh_sequence_compression::internal::Motion_model> model_;
   mutable std::shared_ptr<Mesh_sequence_compression::internal::Residual_section_index> residual_index_;
+  mutable std::shared_ptr<Mesh_sequence_compression::internal::Residual_tables> residual_tables_;
+  mutable std::vector<double> prediction_;
   mutable std::vector<std::int32_t> chunk_values_;
   mutable std::vector<std::int64_t> lossless_values_;
   mutable std::size_t loaded_chunk_ = std::size_t(-1);

@@ -8,6 +8,7 @@
 #include "test_support.h"
 
 #include "sample_sequence.h"
+#include "stream_crc_fixup.h"
 
 #include <CGAL/Mesh_sequence_decoder.h>
 #include <CGAL/Mesh_sequence_encoder.h>
@@ -309,6 +310,26 @@ MSC_TEST_CASE("bad input: vertex count mismatch, NaN, zero or one frame, non-tri
   MSC::Mesh_sequence single(seq.number_of_vertices(), seq.triangles());
   single.append_frame(seq.frame(0));
   MSC_CHECK_THROWS(encoder.encode(single, os), MSC::Invalid_input_error, "single frame");
+  // Coordinates near the float32 limit are coded (the codec is scale-invariant); finite
+  // doubles whose bounding box overflows are refused.
+  for(double big : {3e38, 1e300}) {
+    MSC::Mesh_sequence huge(seq.number_of_vertices(), seq.triangles());
+    for(std::size_t f = 0; f < 8; ++f) {
+      std::vector<double> xyz(seq.frame(f), seq.frame(f) + 3 * 642);
+      for(double& x : xyz) x *= big;
+      huge.append_frame(static_cast<const double*>(xyz.data()));
+    }
+    CGAL::Mesh_sequence_encoder<Surface_mesh> rich(
+      sm, MSC::parameters::target_bpvf(12.0, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters))));
+    if(big < 1e39) {
+      std::ostringstream out;
+      rich.encode(huge, out);
+      const MSC::Mesh_sequence back = decode_string(out.str());
+      MSC_CHECK(MSC::rmse(huge, back) < 0.05 * MSC::bounding_box_diagonal(huge));
+    } else {
+      MSC_CHECK_THROWS(rich.encode(huge, os), MSC::Invalid_input_error, "too large");
+    }
+  }
   MSC_CHECK(os.str().empty()); // nothing written on error
   // Non-triangle mesh.
   Surface_mesh quad;
@@ -368,32 +389,79 @@ MSC_TEST_CASE("truncated, bit-flipped and garbage streams are rejected with Corr
   // must fail cleanly or decode something, never crash or hang.
   const CGAL::Mesh_sequence_decoder ok(to_bytes(good));
   std::size_t offset = std::size_t(ok.sections()[0].bytes);
-  std::size_t clean = 0;
+  std::size_t clean = 0, crc_errors = 0;
   for(const auto& s : ok.sections()) {
     if(s.name == "header") continue;
     for(int trial = 0; trial < 8; ++trial) {
       std::vector<std::uint8_t> b = to_bytes(good);
-      for(std::size_t k = 0; k < s.bytes; k += 1 + trial * 7) b[offset + k] ^= std::uint8_t(0x5A + 17 * trial + k);
-      // Patch the section's CRC in the header's table, then the header CRC.
-      const std::uint32_t crc = MSC::internal::crc32(b.data() + offset, s.bytes);
-      const std::uint32_t old_crc = MSC::internal::crc32(reinterpret_cast<const std::uint8_t*>(good.data()) + offset, s.bytes);
-      const std::size_t header_end = ok.sections()[0].bytes - 4;
-      for(std::size_t p = 10; p + 4 <= header_end; ++p) {
-        std::uint32_t x = std::uint32_t(b[p]) | std::uint32_t(b[p + 1]) << 8 | std::uint32_t(b[p + 2]) << 16
-                          | std::uint32_t(b[p + 3]) << 24;
-        if(x == old_crc) {
-          for(int q = 0; q < 4; ++q) b[p + q] = std::uint8_t(crc >> (8 * q));
-          break;
-        }
-      }
-      const std::uint32_t hcrc = MSC::internal::crc32(b.data(), header_end);
-      for(int q = 0; q < 4; ++q) b[header_end + q] = std::uint8_t(hcrc >> (8 * q));
+      // trials 0-3 damage the whole section, 4-7 only its second half (past the chunk index)
+      for(std::size_t k = trial < 4 ? 0 : s.bytes / 2; k < s.bytes; k += 1 + trial * 7)
+        b[offset + k] ^= std::uint8_t(0x5A + 17 * trial + k);
+      msc_test::fix_stream_crcs(b); // header, section and chunk CRCs valid again
       try { decode_all(b); ++clean; }
-      catch(const MSC::Corrupted_stream_error&) { ++clean; }
+      catch(const MSC::Corrupted_stream_error& e) {
+        ++clean;
+        if(std::string(e.what()).find("CRC") != std::string::npos) ++crc_errors;
+      }
     }
     offset += s.bytes;
   }
   MSC_CHECK(clean == 5 * 8);
+  MSC_CHECK(crc_errors == 0); // the damage reached the section decoders
+}
+
+MSC_TEST_CASE("random access: a frame reads only its own chunks, each checked by its own CRC")
+{
+  const std::string good = encode_with(sample(), octant_clusters(sample()), 5.0);
+  std::vector<std::uint8_t> b = to_bytes(good);
+  const MSC::internal::Stream_header h = MSC::internal::read_stream_header(b.data(), b.size(), b.size());
+  const MSC::internal::Section_entry* s = h.find(MSC::internal::residuals_section);
+  MSC_REQUIRE(s != nullptr);
+  const MSC::internal::Residual_section_index ix = MSC::internal::read_residual_index(
+    b.data() + s->offset, std::size_t(s->length), std::size_t(s->checked), 642, 47);
+  MSC_REQUIRE(ix.chunks.number_of_chunks() >= 2);
+  // Damage the last residual chunk: the frames of the other chunks still decode, the
+  // damaged ones are reported by their chunk's CRC.
+  const std::size_t last = ix.chunks.number_of_chunks() - 1;
+  const std::size_t at = std::size_t(ix.chunks.data[last] - b.data()) + ix.chunks.size[last] / 2;
+  b[at] ^= 0x10;
+  const CGAL::Mesh_sequence_decoder damaged(b);
+  const CGAL::Mesh_sequence_decoder intact(to_bytes(good));
+  const MSC::Mesh_sequence part = damaged.decode_frames(1, 1 + ix.frames_per_chunk);
+  const MSC::Mesh_sequence same = intact.decode_frames(1, 1 + ix.frames_per_chunk);
+  MSC_CHECK(part.coordinates() == same.coordinates());
+  MSC_CHECK_THROWS(damaged.decode_frames(47, 48), MSC::Corrupted_stream_error, "chunk");
+  MSC_CHECK_THROWS(damaged.decode(), MSC::Corrupted_stream_error, "CRC mismatch");
+}
+
+MSC_TEST_CASE("hostile header counts are refused before anything is allocated from them")
+{
+  const std::vector<std::uint8_t> good = to_bytes(encode_with(sample(), octant_clusters(sample()), 5.0));
+  // Rewrite the frame count F (the second varint of the header body) as 900,000 and make
+  // every CRC valid again: the chunk indices then disagree with F.
+  for(std::uint64_t frames : {std::uint64_t(900000), std::uint64_t(1) << 20}) {
+    std::vector<std::uint8_t> body(good.begin() + 10, good.end());
+    std::size_t p = 0;
+    while(body[p] & 0x80) ++p; // V
+    std::size_t q = ++p;
+    while(body[q] & 0x80) ++q; // F
+    std::vector<std::uint8_t> f;
+    for(std::uint64_t v = frames; ; v >>= 7) {
+      f.push_back(std::uint8_t((v & 0x7F) | (v >= 0x80 ? 0x80 : 0)));
+      if(v < 0x80) break;
+    }
+    body.erase(body.begin() + std::ptrdiff_t(p), body.begin() + std::ptrdiff_t(q + 1));
+    body.insert(body.begin() + std::ptrdiff_t(p), f.begin(), f.end());
+    const std::size_t H = std::size_t(good[6]) | std::size_t(good[7]) << 8 | std::size_t(good[8]) << 16;
+    const std::size_t H2 = H - (q + 1 - p) + f.size();
+    std::vector<std::uint8_t> b(good.begin(), good.begin() + 10);
+    b.insert(b.end(), body.begin(), body.end());
+    for(int i = 0; i < 4; ++i) b[6 + i] = std::uint8_t(H2 >> (8 * i));
+    MSC_REQUIRE(msc_test::fix_stream_crcs(b));
+    const CGAL::Mesh_sequence_decoder d(b);
+    MSC_CHECK(d.number_of_frames() == frames);
+    MSC_CHECK_THROWS(d.decode_frames(frames - 1, frames), MSC::Corrupted_stream_error, "chunks");
+  }
 }
 
 MSC_TEST_CASE("encoding is deterministic, and frame ranges decode as the slices of the whole")
@@ -404,7 +472,7 @@ MSC_TEST_CASE("encoding is deterministic, and frame ranges decode as the slices 
   const CGAL::Mesh_sequence_decoder decoder(to_bytes(a));
   MSC_CHECK(decoder.number_of_vertices() == 642 && decoder.number_of_frames() == 48 && decoder.number_of_clusters() == 8);
   MSC_CHECK(decoder.reference_quantization_bits() == 12 && decoder.side_information_quantization_bits() == 12);
-  MSC_CHECK(decoder.residual_coder() == 1 && decoder.target_bpvf() == 6.0);
+  MSC_CHECK(decoder.residual_coder() == 3 && decoder.target_bpvf() == 6.0);
   const MSC::Mesh_sequence all = decoder.decode();
   for(std::size_t first : {0, 1, 17, 40})
     for(std::size_t last : {first + 1, std::min<std::size_t>(48, first + 9), std::size_t(48)}) {

@@ -7,6 +7,7 @@
 #include "test_support.h"
 
 #include <CGAL/Mesh_sequence_compression/internal/Range_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/Rans_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/byte_io.h>
 #ifndef MSC_RANGE_CODER_ONLY
 #include <CGAL/Mesh_sequence_compression/internal/Static_mesh_coder.h>
@@ -257,6 +258,141 @@ MSC_TEST_CASE("range_coder/truncated_and_garbage_input")
     }
     MSC_CHECK(in_range);
     MSC_CHECK(dec.failed()); // 500 iterations cannot fit in 64 bytes
+  }
+}
+
+// ------------------------------------------------------------------------ rANS
+
+namespace {
+
+MI::Rans_table table_of(const std::vector<unsigned>& s, unsigned n)
+{
+  std::vector<std::uint64_t> count(n, 0);
+  for(unsigned x : s) ++count[x];
+  std::uint32_t freq[MI::rans_max_symbols];
+  MI::Rans_table t;
+  if(MI::normalize_rans_frequencies(count.data(), n, freq)) t.set(freq, n);
+  return t;
+}
+
+} // namespace
+
+MSC_TEST_CASE("rans/normalized_frequencies")
+{
+  std::mt19937 rng(11);
+  for(int trial = 0; trial < 2000; ++trial) {
+    const unsigned n = 2 + rng() % 31;
+    std::vector<std::uint64_t> count(n);
+    for(auto& c : count) c = (rng() % 3 == 0) ? 0 : (trial % 2 ? rng() % 5 : rng() % 1000000);
+    if(trial % 7 == 0) { std::fill(count.begin(), count.end(), 0); count[rng() % n] = 1 + rng() % 100; } // one symbol
+    std::uint32_t freq[MI::rans_max_symbols];
+    const bool any = std::any_of(count.begin(), count.end(), [](std::uint64_t c) { return c > 0; });
+    MSC_REQUIRE(MI::normalize_rans_frequencies(count.data(), n, freq) == any);
+    if(!any) continue;
+    std::uint32_t sum = 0;
+    bool ok = true;
+    for(unsigned k = 0; k < n; ++k) {
+      sum += freq[k];
+      ok = ok && (count[k] == 0 ? freq[k] == 0 || freq[k] == 1 : freq[k] >= 1) && freq[k] < MI::rans_total;
+    }
+    MSC_CHECK(ok && sum == MI::rans_total);
+    MI::Rans_table t;
+    MSC_CHECK(t.set(freq, n));
+  }
+  // Invalid tables are refused.
+  std::uint32_t bad[3] = {4096, 0, 0};
+  MI::Rans_table t;
+  MSC_CHECK(!t.set(bad, 3)); // a certain symbol (the decoder's work bound needs every symbol to cost)
+  std::uint32_t bad2[3] = {100, 200, 300};
+  MSC_CHECK(!t.set(bad2, 3) && !t.valid());
+}
+
+MSC_TEST_CASE("rans/round_trip_and_within_one_percent_of_entropy")
+{
+  std::mt19937 rng(12);
+  const std::size_t n = 1000000;
+  for(double p : {0.5, 0.15, 0.03}) { // geometric-like sources over 31 symbols, and raw bits
+    std::geometric_distribution<unsigned> geo(p);
+    std::vector<unsigned> s(n);
+    std::vector<std::uint32_t> raw(n / 100);
+    for(unsigned& x : s) x = std::min(30u, geo(rng));
+    for(auto& r : raw) r = rng();
+    const MI::Rans_table t = table_of(s, 31);
+    MI::Rans_encoder enc;
+    for(std::size_t i = 0; i < n; ++i) {
+      enc.put_symbol(t, s[i]);
+      if(i % 100 == 0) enc.put_bits(raw[i / 100], 1 + unsigned(i / 100) % 32);
+    }
+    const std::vector<std::uint8_t> bytes = enc.finish();
+    MI::Rans_decoder dec(bytes.data(), bytes.size());
+    bool same = true;
+    for(std::size_t i = 0; i < n; ++i) {
+      same = same && dec.get_symbol(t) == s[i];
+      if(i % 100 == 0) {
+        const unsigned k = 1 + unsigned(i / 100) % 32;
+        same = same && dec.get_bits(k) == (k == 32 ? raw[i / 100] : raw[i / 100] & ((1u << k) - 1u));
+      }
+    }
+    MSC_CHECK(same);
+    dec.check("test"); // the final state and length match
+    double raw_bits = 0;
+    for(std::size_t j = 0; j < raw.size(); ++j) raw_bits += 1 + double(j % 32);
+    const double bits = 8.0 * double(bytes.size()) - raw_bits;
+    const double h = empirical_entropy_bits(s, 31);
+    std::cout << "  rANS geometric p=" << p << ": " << bits / n << " bits/symbol, entropy " << h / n << ", excess "
+              << 100.0 * (bits / h - 1.0) << "%" << std::endl;
+    MSC_CHECK(bits <= 1.01 * h + 64);
+    MSC_CHECK(bits >= h - 64);
+  }
+  // Empty stream: four bytes, decodes to the initial state.
+  MI::Rans_encoder enc;
+  const std::vector<std::uint8_t> empty = enc.finish();
+  MSC_CHECK(empty.size() == 4);
+  MI::Rans_decoder dec(empty.data(), empty.size());
+  dec.check("empty");
+}
+
+MSC_TEST_CASE("rans/truncated_and_garbage_input")
+{
+  std::mt19937 rng(13);
+  std::vector<unsigned> s(5000);
+  std::geometric_distribution<unsigned> geo(0.2);
+  for(unsigned& x : s) x = std::min(30u, geo(rng));
+  const MI::Rans_table t = table_of(s, 31);
+  MI::Rans_encoder enc;
+  for(unsigned x : s) enc.put_symbol(t, x);
+  const std::vector<std::uint8_t> bytes = enc.finish();
+  // Every truncation and every single-byte change is detected at the end (state or length).
+  std::size_t detected = 0, tries = 0;
+  for(std::size_t len = 0; len < bytes.size(); len += 1 + len / 8) {
+    MI::Rans_decoder dec(bytes.data(), len);
+    for(std::size_t i = 0; i < s.size(); ++i) (void)dec.get_symbol(t);
+    ++tries;
+    try { dec.check("truncated"); } catch(const MSC::Corrupted_stream_error&) { ++detected; }
+  }
+  MSC_CHECK(detected == tries);
+  detected = tries = 0;
+  for(std::size_t at = 0; at < bytes.size(); at += 1 + at / 4) {
+    std::vector<std::uint8_t> b = bytes;
+    b[at] ^= std::uint8_t(1 + rng() % 255);
+    MI::Rans_decoder dec(b.data(), b.size());
+    for(std::size_t i = 0; i < s.size(); ++i) (void)dec.get_symbol(t);
+    ++tries;
+    try { dec.check("flipped"); } catch(const MSC::Corrupted_stream_error&) { ++detected; }
+  }
+  MSC_CHECK(detected == tries);
+  // Garbage: symbols stay in range, no crash, bits bounded.
+  for(int trial = 0; trial < 200; ++trial) {
+    std::vector<std::uint8_t> g(rng() % 40);
+    for(auto& x : g) x = std::uint8_t(rng());
+    MI::Rans_decoder dec(g.data(), g.size());
+    bool in_range = true;
+    for(int i = 0; i < 300; ++i) {
+      in_range = in_range && dec.get_symbol(t) < 31;
+      in_range = in_range && dec.get_bits(7) < 128;
+    }
+    MSC_CHECK(in_range);
+    MSC_CHECK_THROWS(dec.check("garbage"), MSC::Corrupted_stream_error, "garbage");
   }
 }
 

@@ -3,7 +3,7 @@
 //
 // libFuzzer harness of CGAL::Mesh_sequence_decoder. Each input is decoded as given (header,
 // reference mesh into a Surface_mesh, key vector, a frame range, every frame), and, when it
-// looks like a container, a second time with its header and section CRCs recomputed: most
+// looks like a container, a second time with its header, section and chunk CRCs recomputed: most
 // random mutations would otherwise stop at a CRC check and never reach the section decoders.
 //
 // Accepted outcomes: a successful decode, or any Mesh_sequence_compression::Mesh_sequence_error.
@@ -16,6 +16,8 @@
 #include <CGAL/Mesh_sequence_decoder.h>
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
 #include <CGAL/Mesh_sequence_compression/internal/byte_io.h>
+
+#include "../stream_crc_fixup.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -37,63 +39,6 @@ typedef CGAL::Surface_mesh<Epick::Point_3> Surface_mesh;
 {
   std::fprintf(stderr, "fuzz_decoder: FINDING: %s\n", what);
   std::abort();
-}
-
-// A minimal reader of the container layout (internal/bitstream_format.h), independent of the
-// decoder's own, that only needs to find where the CRCs are.
-struct Cursor
-{
-  const std::vector<std::uint8_t>& b;
-  std::size_t pos, end;
-  bool ok = true;
-
-  std::uint64_t varint()
-  {
-    std::uint64_t v = 0;
-    for(unsigned i = 0; i < 10; ++i) {
-      if(pos >= end) { ok = false; return 0; }
-      const std::uint8_t c = b[pos++];
-      v |= std::uint64_t(c & 0x7Fu) << (7 * i);
-      if(!(c & 0x80u)) return v;
-    }
-    ok = false;
-    return 0;
-  }
-  void skip(std::size_t n)
-  {
-    if(n > end - pos) { ok = false; pos = end; }
-    else pos += n;
-  }
-};
-
-void put_u32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t v)
-{
-  for(int i = 0; i < 4; ++i) b[at + i] = std::uint8_t(v >> (8 * i));
-}
-
-// Recomputes the section CRCs and the header CRC in place; returns whether a byte changed.
-bool fix_crcs(std::vector<std::uint8_t>& b)
-{
-  if(b.size() < 14) return false;
-  const std::size_t H = std::size_t(b[6]) | (std::size_t(b[7]) << 8) | (std::size_t(b[8]) << 16) | (std::size_t(b[9]) << 24);
-  if(H > 4096 || 14 + H > b.size()) return false;
-  const std::vector<std::uint8_t> before = b;
-  Cursor c{b, 10, 10 + H};
-  for(int i = 0; i < 4; ++i) c.varint(); // V, F, T, K
-  c.skip(4 + 8);                         // bits, coder, flags, target rate
-  const std::uint64_t n = c.varint();
-  std::size_t offset = 14 + H;
-  for(std::uint64_t i = 0; c.ok && i < n && i < 16; ++i) {
-    c.skip(1);
-    const std::uint64_t length = c.varint();
-    const std::size_t crc_at = c.pos;
-    c.skip(4);
-    if(!c.ok || length > b.size() - offset) break;
-    put_u32(b, crc_at, MSC::internal::crc32(b.data() + offset, std::size_t(length)));
-    offset += std::size_t(length);
-  }
-  put_u32(b, 10 + H, MSC::internal::crc32(b.data(), 10 + H));
-  return b != before;
 }
 
 bool same_bits(const double* a, const double* b, std::size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
@@ -137,6 +82,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 {
   std::vector<std::uint8_t> bytes(data, data + size);
   decode_all(bytes);
-  if(fix_crcs(bytes)) decode_all(bytes);
+  if(msc_test::fix_stream_crcs(bytes)) decode_all(bytes);
   return 0;
 }

@@ -12,18 +12,25 @@
 //                 varint V, varint F, varint number_of_triangles, varint K
 //                 u8 reference bits, u8 side-information bits, u8 residual coder id, u8 flags
 //                 f64 target bpvf (informational)
-//                 varint n, then n x { u8 section id, varint length, u32 CRC32 of the payload }
+//                 varint n, then n x { u8 section id, varint length, varint checked length P,
+//                                      u32 CRC32 of the payload's first P bytes }
 //              u32 CRC32 of every byte above
 //              payloads, in table order; their lengths add up exactly to the rest of the stream
 //
-// Reading checks everything against the bytes actually present and against sane limits
-// before anything is allocated from a count.
+// P is the whole payload except for chunked sections (transforms, residuals), where it is the
+// section's index and every chunk has its own CRC there (chunk_index.h), so decoding a few
+// frames checks only the bytes it reads. Reading checks everything against the bytes
+// actually present and against sane limits before anything is allocated from a count.
+// Version 2: chunked transforms, per-chunk CRCs, the rANS residual coder (3).
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_BITSTREAM_FORMAT_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_BITSTREAM_FORMAT_H
 
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
 #include <CGAL/Mesh_sequence_compression/internal/byte_io.h>
+#include <CGAL/Mesh_sequence_compression/internal/chunk_index.h>
+
+#include <CGAL/assertions.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -36,7 +43,7 @@ namespace Mesh_sequence_compression {
 namespace internal {
 
 constexpr std::uint8_t stream_magic[4] = {'M', 'S', 'Q', 'C'};
-constexpr std::uint16_t stream_format_version = 1;
+constexpr std::uint16_t stream_format_version = 2;
 
 // Limits a header must respect (far above any real animation, low enough that nothing
 // allocated from them can exhaust memory before the payload proves them plausible).
@@ -69,8 +76,8 @@ inline const char* section_name(std::uint8_t id)
 
 /// Residual coders a stream may use (stored in the header).
 enum Residual_coder_id : std::uint8_t {
-  context_adaptive_residual_coder = 1, ///< spatial-context adaptive binary arithmetic coding
-  lossless_float_residual_coder = 2    ///< float32 prediction errors, exact (lossless mode)
+  lossless_float_residual_coder = 2, ///< float32 prediction errors, exact (lossless mode)
+  context_rans_residual_coder = 3    ///< spatial contexts, static distributions, rANS (lossy)
 };
 
 /// Bits of the header's flags.
@@ -82,6 +89,7 @@ struct Section_entry
 {
   std::uint8_t id = 0;
   std::uint64_t length = 0;
+  std::uint64_t checked = 0; // the CRC covers the first `checked` bytes of the payload
   std::uint32_t crc = 0;
   std::uint64_t offset = 0; // from the start of the stream (set when reading)
 };
@@ -94,7 +102,7 @@ struct Stream_header
   std::uint64_t number_of_clusters = 0;
   std::uint8_t reference_bits = 12;
   std::uint8_t side_information_bits = 12;
-  std::uint8_t residual_coder = context_adaptive_residual_coder;
+  std::uint8_t residual_coder = context_rans_residual_coder;
   std::uint8_t flags = 0;
   double target_bpvf = 0;
   std::vector<Section_entry> sections;
@@ -109,8 +117,7 @@ struct Stream_header
 };
 
 /// Writes the container: header + payloads (given in the order of `header.sections`).
-inline std::vector<std::uint8_t> write_stream(Stream_header& header,
-                                              const std::vector<const std::vector<std::uint8_t>*>& payloads)
+inline std::vector<std::uint8_t> write_stream(Stream_header& header, const std::vector<const Section_payload*>& payloads)
 {
   CGAL_precondition(payloads.size() == header.sections.size());
   std::vector<std::uint8_t> body;
@@ -127,10 +134,13 @@ inline std::vector<std::uint8_t> write_stream(Stream_header& header,
   b.write_varint(header.sections.size());
   for(std::size_t i = 0; i < header.sections.size(); ++i) {
     Section_entry& s = header.sections[i];
-    s.length = payloads[i]->size();
-    s.crc = crc32(*payloads[i]);
+    s.length = payloads[i]->bytes.size();
+    s.checked = payloads[i]->checked_prefix;
+    CGAL_precondition(s.checked <= s.length);
+    s.crc = crc32(payloads[i]->bytes.data(), std::size_t(s.checked));
     b.write_u8(s.id);
     b.write_varint(s.length);
+    b.write_varint(s.checked);
     b.write_u32(s.crc);
   }
   std::vector<std::uint8_t> out;
@@ -144,8 +154,8 @@ inline std::vector<std::uint8_t> write_stream(Stream_header& header,
   std::uint64_t offset = out.size();
   for(std::size_t i = 0; i < payloads.size(); ++i) {
     header.sections[i].offset = offset;
-    offset += payloads[i]->size();
-    w.write_bytes(*payloads[i]);
+    offset += payloads[i]->bytes.size();
+    w.write_bytes(payloads[i]->bytes);
   }
   return out;
 }
@@ -212,7 +222,7 @@ inline Stream_header read_stream_header(const std::uint8_t* data, std::size_t si
            + std::to_string(h.number_of_vertices) + " vertices can have");
   if(h.reference_bits < 4 || h.reference_bits > 24 || h.side_information_bits < 4 || h.side_information_bits > 24)
     b.fail("quantization bits out of [4, 24]");
-  if(h.residual_coder != context_adaptive_residual_coder && h.residual_coder != lossless_float_residual_coder)
+  if(h.residual_coder != context_rans_residual_coder && h.residual_coder != lossless_float_residual_coder)
     b.fail("unknown residual coder id " + std::to_string(h.residual_coder) + " (a newer encoder?)");
   if((h.flags & ~std::uint8_t(lossless_stream_flag)) != 0)
     b.fail("unknown flags " + std::to_string(h.flags) + " (a newer encoder?)");
@@ -224,7 +234,9 @@ inline Stream_header read_stream_header(const std::uint8_t* data, std::size_t si
     Section_entry s;
     s.id = b.read_u8();
     s.length = b.read_varint();
+    s.checked = b.read_varint();
     s.crc = b.read_u32();
+    if(s.checked > s.length) b.fail("checked length beyond the section");
     s.offset = offset;
     if(h.find(s.id) != nullptr) b.fail("section " + std::string(section_name(s.id)) + " appears twice");
     if(s.length > stream_size || offset + s.length > stream_size)
@@ -241,20 +253,24 @@ inline Stream_header read_stream_header(const std::uint8_t* data, std::size_t si
   for(std::uint8_t id : {reference_mesh_section, key_vector_section, transforms_section, weights_section, residuals_section})
     if(h.find(id) == nullptr)
       throw Corrupted_stream_error(who + ": section " + section_name(id) + " is missing");
+  for(std::uint8_t id : {reference_mesh_section, key_vector_section, weights_section})
+    if(h.find(id)->checked != h.find(id)->length)
+      throw Corrupted_stream_error(who + ": section " + section_name(id) + " is not covered by its CRC");
   return h;
 }
 
-/// Checks the CRC of a section's payload.
+/// Checks the CRC of a section's payload (its checked prefix).
 inline void check_section_crc(const Section_entry& s, const std::uint8_t* payload)
 {
-  if(crc32(payload, std::size_t(s.length)) != s.crc)
+  if(crc32(payload, std::size_t(s.checked)) != s.crc)
     throw Corrupted_stream_error(std::string("compressed mesh sequence: section ") + section_name(s.id)
                                  + ": CRC mismatch (the section is corrupted)");
 }
 
 /// A value decoded by the range coder costs at least one binary decision of probability at
-/// most 1 - 2^-15, that is at least 4.4e-5 bits, so a payload of `bytes` bytes holds fewer than
-/// 2^18 values per byte; a header or section claiming more is corrupted (this bounds every
+/// most 1 - 2^-15, that is at least 4.4e-5 bits, and one decoded by the rANS coder a symbol of
+/// probability at most 4095/4096, so a payload of `bytes` bytes holds fewer than 2^18 values
+/// per byte; a header or section claiming more is corrupted (this bounds every
 /// loop and allocation of the decoder by the size of its input).
 inline void check_work_bound(std::uint64_t decisions, std::uint64_t bytes, const char* what)
 {

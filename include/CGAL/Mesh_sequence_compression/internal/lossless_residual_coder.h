@@ -16,7 +16,7 @@
 // neighbours on the same axis (35 classes, "no neighbour coded" included): a badly predicted
 // region has large errors everywhere.
 //
-// Chunks as in coder 1 (same section layout, steps stored as 1): frames 0..F-1 are all coded,
+// Chunks as in coder 3 (same section layout, steps stored as 1, no tables): frames 0..F-1 are all coded,
 // frame 0 against the reference frame's dequantized positions.
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_LOSSLESS_RESIDUAL_CODER_H

@@ -19,9 +19,13 @@
 // about e, whatever the cluster's size, so small clusters, whose linear part is poorly
 // determined and matters little, do not cost more bits than large ones. c_k and r_k are
 // computed from the decoded frame 0 and the key vector by the same function on both sides.
-// Transforms are coded as differences from a prediction by the previous frames (order 1:
-// q_{i-1}; order 2: 2 q_{i-1} - q_{i-2}; the encoder keeps the cheaper, the frames before
-// frame 1 being the identity, q = 0).
+// Transforms are coded by chunks of consecutive frames (enough for about 8,192 entries per
+// chunk), each an independent range-coder stream with its own CRC, so that a frame's
+// transforms decode without the other chunks'. Within a chunk an entry is coded as the
+// difference from a prediction by the previous frames of the chunk (order 1: q_{i-1}; order 2:
+// 2 q_{i-1} - q_{i-2}; the encoder keeps the cheaper order; before the chunk's first frame,
+// q = 0, the identity). |q| <= 2^28: the encoder rejects motions too large for that (they
+// would move a cluster by more than 2^16 bounding-box diagonals).
 // Weights: w_own = 1 - sum of the others (an affine combination), so only the weights of
 // the adjacent clusters are coded, with step 2^-(b-2). They minimise eq. 5 with a small
 // ridge pulling them to zero (that is, towards the own cluster's transform alone):
@@ -40,6 +44,7 @@
 #include <CGAL/Mesh_sequence_compression/internal/affine_fit.h>
 #include <CGAL/Mesh_sequence_compression/internal/bitstream_format.h>
 #include <CGAL/Mesh_sequence_compression/internal/byte_io.h>
+#include <CGAL/Mesh_sequence_compression/internal/chunk_index.h>
 #include <CGAL/Mesh_sequence_compression/internal/vertex_adjacency.h>
 
 #include <Eigen/Dense>
@@ -58,6 +63,7 @@ namespace Mesh_sequence_compression {
 namespace internal {
 
 constexpr std::size_t max_weight_candidates = 12;
+constexpr std::int32_t max_transform_entry = std::int32_t(1) << 28;
 
 /// The clusters adjacent to each cluster (sharing a mesh edge), at most
 /// `max_weight_candidates`, those with the longest common boundary first, ties by index;
@@ -83,6 +89,14 @@ inline std::vector<std::vector<std::uint32_t> > cluster_neighbors(const Vertex_a
   return out;
 }
 
+/// Frames per transform chunk for K clusters: about 8,192 entries per chunk (so a seek decodes
+/// few entries while the models' learning cost stays small).
+inline std::size_t transform_frames_per_chunk(std::size_t K)
+{
+  const std::size_t per_frame = 12 * (std::max)(K, std::size_t(1));
+  return (std::max)(std::size_t(1), (std::size_t(8192) + per_frame - 1) / per_frame);
+}
+
 /// Everything the decoder knows of the motion: dequantized transforms and weights.
 struct Motion_model
 {
@@ -93,8 +107,13 @@ struct Motion_model
   std::vector<double> cluster_radius;                  // K
   std::vector<std::uint32_t> cluster;                  // V
   std::vector<std::vector<std::uint32_t> > candidates; // K: adjacent clusters
-  std::vector<std::int32_t> q_transforms;              // F * K * 12 (frame 0: identity)
-  std::vector<double> transforms;                      // F * K * 12, world 3x4 row-major
+  // Transforms by chunks: chunk 0 is frame 0 (the identity), chunk c >= 1 holds frames
+  // 1 + (c-1) G .. 1 + c G - 1; K x 12 values per frame. A chunk is empty until decoded.
+  std::size_t transform_chunk_frames = 1;              // G
+  std::vector<std::vector<std::int32_t> > q_chunk;     // quantized (M row-major, then d)
+  std::vector<std::vector<double> > t_chunk;           // world 3x4 row-major
+  unsigned transform_order = 1;                        // decoder: the predictor of the stream
+  Chunk_index transform_index;                         // decoder: where the chunks are
   std::vector<std::uint8_t> has_weights;               // V
   std::vector<std::int32_t> q_weights;                 // for each vertex with weights: one per candidate
   std::vector<std::uint32_t> weight_offset;            // V + 1 into q_weights
@@ -103,16 +122,58 @@ struct Motion_model
   double position_step() const { return scale * std::ldexp(1.0, -int(bits)); }
   double weight_step() const { return std::ldexp(1.0, -int(bits) + 2); }
 
-  const double* transform(std::size_t frame, std::size_t k) const { return transforms.data() + (frame * K + k) * 12; }
+  std::size_t number_of_transform_chunks() const
+  {
+    return 1 + (F - 1 + transform_chunk_frames - 1) / transform_chunk_frames;
+  }
+  std::size_t transform_chunk_of(std::size_t i) const { return i == 0 ? 0 : 1 + (i - 1) / transform_chunk_frames; }
+  std::size_t chunk_begin(std::size_t c) const { return c == 0 ? 0 : 1 + (c - 1) * transform_chunk_frames; }
+  std::size_t chunk_end(std::size_t c) const
+  {
+    return c == 0 ? 1 : (std::min)(F, 1 + c * transform_chunk_frames);
+  }
+  bool has_transforms(std::size_t i) const { return !q_chunk[transform_chunk_of(i)].empty(); }
 
-  /// Fills `transforms` of frame `i` from `q_transforms` (the decoder's dequantization).
+  /// Sets the chunking (G frames per chunk) and forgets every transform.
+  void reset_transforms(std::size_t frames_per_chunk)
+  {
+    transform_chunk_frames = (std::max)(std::size_t(1), frames_per_chunk);
+    q_chunk.assign(number_of_transform_chunks(), std::vector<std::int32_t>());
+    t_chunk.assign(number_of_transform_chunks(), std::vector<double>());
+  }
+  /// Allocates chunk `c` (zeros).
+  void allocate_transform_chunk(std::size_t c)
+  {
+    const std::size_t n = (chunk_end(c) - chunk_begin(c)) * K * 12;
+    q_chunk[c].assign(n, 0);
+    t_chunk[c].assign(n, 0.0);
+  }
+
+  /// The K x 12 quantized entries of frame `i` (its chunk allocated).
+  std::int32_t* q_frame(std::size_t i)
+  {
+    const std::size_t c = transform_chunk_of(i);
+    return q_chunk[c].data() + (i - chunk_begin(c)) * K * 12;
+  }
+  const std::int32_t* q_frame(std::size_t i) const { return const_cast<Motion_model*>(this)->q_frame(i); }
+  /// The K 3x4 matrices of frame `i` (its chunk decoded).
+  const double* frame_transforms(std::size_t i) const
+  {
+    const std::size_t c = transform_chunk_of(i);
+    return t_chunk[c].data() + (i - chunk_begin(c)) * K * 12;
+  }
+  const double* transform(std::size_t frame, std::size_t k) const { return frame_transforms(frame) + k * 12; }
+
+  /// Fills the matrices of frame `i` from its quantized entries (the decoder's dequantization).
   /// Entries of a cluster: M row-major (9), then d (3).
   void dequantize_transforms(std::size_t i)
   {
     const double e = position_step();
+    const std::int32_t* qi = q_frame(i);
+    double* Ai = const_cast<double*>(frame_transforms(i));
     for(std::size_t k = 0; k < K; ++k) {
-      const std::int32_t* q = q_transforms.data() + (i * K + k) * 12;
-      double* A = transforms.data() + (i * K + k) * 12;
+      const std::int32_t* q = qi + k * 12;
+      double* A = Ai + k * 12;
       const double* c = cluster_centre.data() + 3 * k;
       const double eL = e / cluster_radius[k];
       for(int r = 0; r < 3; ++r) {
@@ -132,7 +193,7 @@ struct Motion_model
 
   void set_identity_frame0()
   {
-    for(std::size_t j = 0; j < K * 12; ++j) q_transforms[j] = 0;
+    allocate_transform_chunk(0);
     dequantize_transforms(0);
   }
 
@@ -149,10 +210,12 @@ struct Motion_model
 /// x_v = p^own + sum_k w_k (p^k - p^own), p^k = AT_i^k x0_v. Shared by encoder and decoder.
 inline void predict_frame(const Motion_model& m, const double* frame0, std::size_t i, double* out)
 {
+  CGAL_precondition(m.has_transforms(i));
+  const double* T = m.frame_transforms(i);
   for(std::size_t v = 0; v < m.V; ++v) {
     const double x = frame0[3 * v], y = frame0[3 * v + 1], z = frame0[3 * v + 2];
     const std::uint32_t own = m.cluster[v];
-    const double* A = m.transform(i, own);
+    const double* A = T + 12 * std::size_t(own);
     double p0 = A[0] * x + A[1] * y + A[2] * z + A[3];
     double p1 = A[4] * x + A[5] * y + A[6] * z + A[7];
     double p2 = A[8] * x + A[9] * y + A[10] * z + A[11];
@@ -162,7 +225,7 @@ inline void predict_frame(const Motion_model& m, const double* frame0, std::size
       double s0 = 0, s1 = 0, s2 = 0;
       for(std::size_t j = 0; j < c.size(); ++j) {
         if(w[j] == 0) continue;
-        const double* B = m.transform(i, c[j]);
+        const double* B = T + 12 * std::size_t(c[j]);
         s0 += w[j] * ((B[0] * x + B[1] * y + B[2] * z + B[3]) - p0);
         s1 += w[j] * ((B[4] * x + B[5] * y + B[6] * z + B[7]) - p1);
         s2 += w[j] * ((B[8] * x + B[9] * y + B[10] * z + B[11]) - p2);
@@ -189,7 +252,10 @@ inline void set_scale(Motion_model& m, const double* frame0)
   }
   double d2 = 0;
   for(int a = 0; a < 3; ++a) d2 += (hi[a] - lo[a]) * (hi[a] - lo[a]);
-  m.scale = d2 > 0 && std::isfinite(d2) ? std::sqrt(d2) : 1.0;
+  if(!std::isfinite(d2))
+    throw Invalid_input_error("Mesh_sequence_encoder: the bounding box of frame 0 is too large to be represented "
+                              "(coordinates near the floating-point limits)");
+  m.scale = d2 > 0 ? std::sqrt(d2) : 1.0;
 }
 
 /// Centroids and RMS radii of the clusters in the decoded frame 0 (needs scale, bits,
@@ -221,7 +287,8 @@ inline void set_cluster_geometry(Motion_model& m, const double* frame0)
 }
 
 /// Fits (eq. 3, against the decoded frame 0) and quantizes the transforms of every frame,
-/// filling q_transforms and transforms. `frames` holds F frames of 3 V values.
+/// filling every chunk of transforms. `frames` holds F frames of 3 V values.
+/// \throws Invalid_input_error if a motion is too large to be quantized.
 inline void fit_transforms(Motion_model& m, const double* frame0, const double* frames)
 {
   const std::size_t V = m.V, F = m.F, K = m.K;
@@ -230,8 +297,8 @@ inline void fit_transforms(Motion_model& m, const double* frame0, const double* 
   std::vector<Affine_fitter> fitters;
   fitters.reserve(K);
   for(std::size_t k = 0; k < K; ++k) fitters.emplace_back(frame0, members[k]);
-  m.q_transforms.assign(F * K * 12, 0);
-  m.transforms.assign(F * K * 12, 0.0);
+  m.reset_transforms(transform_frames_per_chunk(K));
+  for(std::size_t c = 0; c < m.number_of_transform_chunks(); ++c) m.allocate_transform_chunk(c);
   m.set_identity_frame0();
   std::vector<double> displacement(3 * V);
   const double e = m.position_step();
@@ -241,12 +308,16 @@ inline void fit_transforms(Motion_model& m, const double* frame0, const double* 
     for(std::size_t k = 0; k < K; ++k) {
       Affine_matrix A = fitters[k].fit(displacement.data());
       A(0, 0) += 1; A(1, 1) += 1; A(2, 2) += 1;
-      std::int32_t* q = m.q_transforms.data() + (i * K + k) * 12;
+      std::int32_t* q = m.q_frame(i) + k * 12;
       const double* c = m.cluster_centre.data() + 3 * k;
       const double eL = e / m.cluster_radius[k];
-      auto round_to = [](double t) {
+      auto round_to = [&](double t) {
         t = std::floor(t + 0.5);
-        return static_cast<std::int32_t>((std::max)(-2147483647.0, (std::min)(2147483647.0, t)));
+        if(!(std::abs(t) <= double(max_transform_entry)))
+          throw Invalid_input_error("Mesh_sequence_encoder: the motion of cluster " + std::to_string(k) + " in frame "
+                                    + std::to_string(i) + " is too large to be coded (more than 2^16 times the size"
+                                    " of frame 0, or coordinates near the floating-point limits)");
+        return static_cast<std::int32_t>(t);
       };
       for(int r = 0; r < 3; ++r) {
         // d = A c + t - c, the displacement of the centroid
@@ -259,73 +330,103 @@ inline void fit_transforms(Motion_model& m, const double* frame0, const double* 
   }
 }
 
-inline std::vector<std::uint8_t> encode_transforms_with_order(const Motion_model& m, unsigned order)
+// The prediction of entry j of cluster k in frame i from the previous frames of its chunk.
+inline std::int64_t predicted_transform_entry(const Motion_model& m, unsigned order, std::size_t i, std::size_t k, int j)
 {
-  Range_encoder enc(m.F * m.K * 12);
+  const std::size_t first = m.chunk_begin(m.transform_chunk_of(i));
+  const std::int64_t a = i - 1 >= first ? m.q_frame(i - 1)[k * 12 + j] : 0;
+  const std::int64_t b = i >= first + 2 ? m.q_frame(i - 2)[k * 12 + j] : a;
+  return order == 2 ? 2 * a - b : a;
+}
+
+inline std::vector<std::uint8_t> encode_transform_chunk(const Motion_model& m, unsigned order, std::size_t c)
+{
+  Range_encoder enc(m.transform_chunk_frames * m.K * 12);
   Adaptive_integer_model models[12];
-  for(std::size_t i = 1; i < m.F; ++i)
+  for(std::size_t i = m.chunk_begin(c); i < m.chunk_end(c); ++i)
     for(std::size_t k = 0; k < m.K; ++k)
       for(int j = 0; j < 12; ++j) {
-        const std::int64_t a = m.q_transforms[((i - 1) * m.K + k) * 12 + j];
-        const std::int64_t b = i >= 2 ? m.q_transforms[((i - 2) * m.K + k) * 12 + j] : a;
-        const std::int64_t pred = order == 2 ? 2 * a - b : a;
-        const std::int64_t delta = std::int64_t(m.q_transforms[(i * m.K + k) * 12 + j]) - pred;
-        enc.encode_signed(models[j], static_cast<std::int32_t>((std::max)(std::int64_t(INT32_MIN + 1),
-                                                                          (std::min)(std::int64_t(INT32_MAX), delta))));
+        // |q| <= 2^28, so |delta| <= 2^30
+        const std::int64_t delta = std::int64_t(m.q_frame(i)[k * 12 + j]) - predicted_transform_entry(m, order, i, k, j);
+        enc.encode_signed(models[j], static_cast<std::int32_t>(delta));
       }
   return enc.finish();
 }
 
-/// Codes the scale and the quantized transforms of frames 1..F-1.
-inline std::vector<std::uint8_t> encode_transforms(const Motion_model& m)
+/// Codes the scale and the quantized transforms of frames 1..F-1, by chunks.
+inline Section_payload encode_transforms(const Motion_model& m)
 {
-  std::vector<std::uint8_t> one = encode_transforms_with_order(m, 1);
-  std::vector<std::uint8_t> two = encode_transforms_with_order(m, 2);
-  const unsigned order = two.size() < one.size() ? 2 : 1;
+  std::vector<std::vector<std::uint8_t> > by_order[2];
+  std::size_t total[2] = {0, 0};
+  for(unsigned order = 1; order <= 2; ++order)
+    for(std::size_t c = 1; c < m.number_of_transform_chunks(); ++c) {
+      by_order[order - 1].push_back(encode_transform_chunk(m, order, c));
+      total[order - 1] += by_order[order - 1].back().size();
+    }
+  const unsigned order = total[1] < total[0] ? 2 : 1;
   std::vector<std::uint8_t> out;
   Byte_writer w(out);
   w.write_f64(m.scale);
   w.write_u8(static_cast<std::uint8_t>(order));
-  w.write_bytes(order == 2 ? two : one);
-  return out;
+  w.write_varint(m.transform_chunk_frames);
+  return chunked_section(std::move(out), by_order[order - 1]);
 }
 
-/// Decodes the transforms into `m` (V, F, K, bits, cluster set), dequantizing every frame.
-inline void decode_transforms(Motion_model& m, const double* frame0, const std::uint8_t* data, std::size_t size)
+/// Reads the index of the transforms section into `m` (V, F, K, bits, cluster set): the scale,
+/// the cluster geometry, frame 0; the chunks are decoded on demand by decode_transform_chunk().
+inline void read_transforms_index(Motion_model& m, const double* frame0, const std::uint8_t* data, std::size_t size,
+                                  std::size_t checked_prefix)
 {
   Byte_reader r(data, size, "compressed mesh sequence: section transforms");
   m.scale = r.read_f64();
   if(!std::isfinite(m.scale) || !(m.scale > 0) || !std::isfinite(m.position_step()) || !(m.position_step() > 0))
     r.fail("invalid scale");
   set_cluster_geometry(m, frame0);
-  const unsigned order = r.read_u8();
-  if(order != 1 && order != 2) r.fail("unknown transform predictor " + std::to_string(order));
+  m.transform_order = r.read_u8();
+  if(m.transform_order != 1 && m.transform_order != 2) r.fail("unknown transform predictor " + std::to_string(m.transform_order));
+  const std::size_t G = std::size_t(r.read_count(max_stream_frames, "frames per chunk"));
+  if(G == 0) r.fail("zero frames per chunk");
+  // the index proves the number of chunks plausible before anything is allocated from it
+  m.transform_index = read_chunk_index(r, (m.F - 1 + G - 1) / G, checked_prefix, "transforms");
+  m.reset_transforms(G);
   // Each entry costs at least one adaptive-integer bucket symbol (>= ~0.0014 bit), so far
-  // fewer than 2^13 entries fit in a byte: bound the allocation by the section's size.
-  if(std::uint64_t(m.F - 1) * m.K * 12 > (std::uint64_t(r.remaining()) + 8) * 8192)
-    r.fail("more transform entries than the section can hold");
-  m.q_transforms.assign(m.F * m.K * 12, 0);
-  m.transforms.assign(m.F * m.K * 12, 0.0);
+  // fewer than 2^13 entries fit in a byte: bound every chunk's allocation by its size.
+  for(std::size_t c = 1; c < m.number_of_transform_chunks(); ++c)
+    if(std::uint64_t(m.chunk_end(c) - m.chunk_begin(c)) * m.K * 12 > (std::uint64_t(m.transform_index.size[c - 1]) + 8) * 8192)
+      r.fail("more transform entries than chunk " + std::to_string(c - 1) + " can hold");
   m.set_identity_frame0();
-  Range_decoder dec(data + r.position(), r.remaining());
-  Adaptive_integer_model models[12];
-  for(std::size_t i = 1; i < m.F; ++i) {
-    for(std::size_t k = 0; k < m.K; ++k)
-      for(int j = 0; j < 12; ++j) {
-        const std::int64_t a = m.q_transforms[((i - 1) * m.K + k) * 12 + j];
-        const std::int64_t b = i >= 2 ? m.q_transforms[((i - 2) * m.K + k) * 12 + j] : a;
-        const std::int64_t pred = order == 2 ? 2 * a - b : a;
-        const std::int64_t v = pred + dec.decode_signed(models[j]);
-        if(v < INT32_MIN + 1 || v > INT32_MAX) {
-          dec.check("transforms");
-          r.fail("transform entry out of range");
+}
+
+/// Decodes (once) the chunk of transforms holding frame `i`, checking its CRC.
+inline void decode_transform_chunk(Motion_model& m, std::size_t i)
+{
+  const std::size_t c = m.transform_chunk_of(i);
+  if(!m.q_chunk[c].empty()) return;
+  m.transform_index.check(c - 1);
+  m.allocate_transform_chunk(c);
+  try {
+    Range_decoder dec(m.transform_index.data[c - 1], m.transform_index.size[c - 1]);
+    Adaptive_integer_model models[12];
+    for(std::size_t f = m.chunk_begin(c); f < m.chunk_end(c); ++f) {
+      std::int32_t* q = m.q_frame(f);
+      for(std::size_t k = 0; k < m.K; ++k)
+        for(int j = 0; j < 12; ++j) {
+          const std::int64_t v = predicted_transform_entry(m, m.transform_order, f, k, j) + dec.decode_signed(models[j]);
+          if(v < -max_transform_entry || v > max_transform_entry) {
+            dec.check("compressed mesh sequence: section transforms");
+            throw Corrupted_stream_error("compressed mesh sequence: section transforms: transform entry out of range");
+          }
+          q[k * 12 + j] = static_cast<std::int32_t>(v);
         }
-        m.q_transforms[(i * m.K + k) * 12 + j] = static_cast<std::int32_t>(v);
-      }
-    m.dequantize_transforms(i);
-    if(dec.failed()) dec.check("transforms"); // past the end: stop at once
+      m.dequantize_transforms(f);
+      if(dec.failed()) dec.check("compressed mesh sequence: section transforms"); // past the end: stop at once
+    }
+    dec.check("compressed mesh sequence: section transforms");
+  } catch(...) {
+    m.q_chunk[c].clear(); // not decoded
+    m.t_chunk[c].clear();
+    throw;
   }
-  dec.check("transforms");
 }
 
 /// Fits (eq. 5) and quantizes the weights with the dequantized transforms of `m`.
@@ -339,6 +440,8 @@ inline void fit_weights(Motion_model& m, const double* frame0, const double* fra
   m.weight_offset.assign(V + 1, 0);
   const double dw = m.weight_step();
   const double n_coords = 3.0 * double(F - 1);
+  std::vector<const double*> frame_transforms(F);
+  for(std::size_t i = 0; i < F; ++i) frame_transforms[i] = m.frame_transforms(i);
   std::vector<double> D; // (F-1) x 3 x mc
   for(std::size_t v = 0; v < V; ++v) {
     m.weight_offset[v] = std::uint32_t(m.q_weights.size());
@@ -352,14 +455,15 @@ inline void fit_weights(Motion_model& m, const double* frame0, const double* fra
     double E0 = 0;
     D.resize(3 * mc);
     for(std::size_t i = 1; i < F; ++i) {
-      const double* A = m.transform(i, own);
+      const double* T = frame_transforms[i];
+      const double* A = T + 12 * std::size_t(own);
       const double po[3] = {A[0] * x + A[1] * y + A[2] * z + A[3], A[4] * x + A[5] * y + A[6] * z + A[7],
                             A[8] * x + A[9] * y + A[10] * z + A[11]};
       const double* X = frames + 3 * (V * i + v);
       const double r[3] = {X[0] - po[0], X[1] - po[1], X[2] - po[2]};
       E0 += r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
       for(std::size_t j = 0; j < mc; ++j) {
-        const double* B = m.transform(i, c[j]);
+        const double* B = T + 12 * std::size_t(c[j]);
         D[3 * j] = (B[0] * x + B[1] * y + B[2] * z + B[3]) - po[0];
         D[3 * j + 1] = (B[4] * x + B[5] * y + B[6] * z + B[7]) - po[1];
         D[3 * j + 2] = (B[8] * x + B[9] * y + B[10] * z + B[11]) - po[2];

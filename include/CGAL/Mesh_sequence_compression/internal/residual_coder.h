@@ -1,35 +1,43 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Residual coder 1 ("context-adaptive"): the quantized prediction errors n = round(r / q_a)
-// of frames 1..F-1, coded by groups of frames ("chunks"), each chunk an independent range-coder
-// stream with fresh models, so any frame decodes from the side information and its chunk.
+// Residual coder 3 ("context rANS"): the quantized prediction errors n = round(r / q_a) of
+// frames 1..F-1, by groups of frames ("chunks"), each chunk an independent rANS stream, so any
+// frame decodes from the side information and its chunk.
 //
-// Within a chunk, frames in order, vertices in order, x y z interleaved. Each integer is
-// binarised as zero? / |n| > 1? / |n| > 2? (adaptive bits) / sign (adaptive bit per axis) /
-// |n| - 3 (adaptive Exp-Golomb), in one of 54 contexts: the axis (3) x the mean magnitude of
-// the same axis at the vertex's already-coded neighbours (6 classes, "no neighbour coded"
-// included) x the magnitude of the vertex's already-coded axes (3 classes). Prediction errors
-// are spatially clustered (a badly predicted region) and the axes of one vertex are
-// correlated, which these contexts capture.
+// Within a chunk, frames in order, vertices in order, x y z interleaved. Each integer is one
+// symbol, clamp(n, -15, 15) + 15, of one of 54 static distributions (contexts): the axis (3)
+// x the mean magnitude of the same axis at the vertex's already-coded neighbours (6 classes,
+// "no neighbour coded" included) x the magnitude of the vertex's axes already coded (3
+// classes). Prediction errors are spatially clustered (a badly predicted region) and the axes
+// of one vertex are correlated, which these contexts capture. |n| >= 15 (symbols 0 and 30)
+// is followed by e = |n| - 15 as its bit length (a static distribution per axis) and the bits
+// below its leading one. The distributions are measured by the encoder over the whole
+// sequence and stored once, in the section's index: no chunk pays for learning them, and
+// decoding a value is a table look-up (the speed of the decoder is set by this coder).
 //
-// Section layout: f64 step[3]; varint frames per chunk G; varint number of chunks C;
-// C x varint chunk length; the chunks.
+// Section layout: f64 step[3]; varint T, T bytes of tables (range coded, see
+// write_residual_tables); varint frames per chunk G; the chunk index (chunk_index.h); the
+// chunks. The lossless coder (2) uses the same layout with no tables.
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_RESIDUAL_CODER_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_RESIDUAL_CODER_H
 
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
 #include <CGAL/Mesh_sequence_compression/internal/Range_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/Rans_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/bitstream_format.h>
 #include <CGAL/Mesh_sequence_compression/internal/byte_io.h>
+#include <CGAL/Mesh_sequence_compression/internal/chunk_index.h>
 #include <CGAL/Mesh_sequence_compression/internal/vertex_adjacency.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -37,13 +45,10 @@ namespace Mesh_sequence_compression {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-struct Residual_models
-{
-  static constexpr unsigned neighbour_classes = 6, own_classes = 3, contexts = 3 * neighbour_classes * own_classes;
-  Adaptive_bit_model zero[contexts], gt1[contexts], gt2[contexts];
-  Adaptive_bit_model sign[3];
-  Adaptive_integer_model escape[3][2];
-};
+constexpr unsigned residual_neighbour_classes = 6, residual_own_classes = 3;
+constexpr unsigned residual_contexts = 3 * residual_neighbour_classes * residual_own_classes;
+constexpr unsigned residual_symbols = 31;        // clamp(n, -15, 15) + 15
+constexpr unsigned residual_escape_symbols = 32; // bit length of |n| - 15
 
 // Neighbour classes of the three axes of vertex v in the current frame (`mag` holds
 // min(|n|, 15) of the frame's coordinates already coded): the mean magnitude at the
@@ -71,48 +76,142 @@ inline void neighbour_classes(const Vertex_adjacency& adj, const std::uint8_t* m
 inline unsigned residual_context(unsigned a, unsigned nc, unsigned own_magnitude)
 {
   const unsigned own = own_magnitude < 2 ? own_magnitude : 2u;
-  return (a * Residual_models::neighbour_classes + nc) * Residual_models::own_classes + own;
+  return (a * residual_neighbour_classes + nc) * residual_own_classes + own;
 }
 
-/// Codes the quantized residuals of `frames` consecutive frames (3 V values each) as one chunk.
-inline std::vector<std::uint8_t> encode_residual_chunk(const Vertex_adjacency& adj, const std::int32_t* values,
-                                                       std::size_t V, std::size_t frames)
+inline unsigned residual_symbol(std::int32_t n) { return n <= -15 ? 0u : n >= 15 ? 30u : unsigned(n + 15); }
+
+inline std::uint32_t residual_magnitude(std::int32_t n)
 {
-  Range_encoder enc(V * frames);
-  Residual_models m;
-  std::vector<std::uint8_t> mag(3 * V);
+  return n < 0 ? 0u - std::uint32_t(n) : std::uint32_t(n);
+}
+
+/// Calls `visit(context, axis, n)` for the values of `frames` frames (3 V each) in coding
+/// order; `mag` is scratch space of 3 V bytes.
+template <typename Visit>
+void for_each_residual(const Vertex_adjacency& adj, const std::int32_t* values, std::size_t V, std::size_t frames,
+                       std::uint8_t* mag, const Visit& visit)
+{
   for(std::size_t f = 0; f < frames; ++f) {
     const std::int32_t* n = values + 3 * V * f;
     for(std::size_t v = 0; v < V; ++v) {
       unsigned nc[3];
-      neighbour_classes(adj, mag.data(), v, nc);
+      neighbour_classes(adj, mag, v, nc);
       unsigned own = 0;
       for(unsigned a = 0; a < 3; ++a) {
-        const unsigned c = residual_context(a, nc[a], own);
         const std::int32_t x = n[3 * v + a];
-        const std::uint32_t u = x < 0 ? 0u - std::uint32_t(x) : std::uint32_t(x);
-        mag[3 * v + a] = static_cast<std::uint8_t>((std::min)(u, 15u));
+        visit(residual_context(a, nc[a], own), a, x);
+        mag[3 * v + a] = static_cast<std::uint8_t>((std::min)(residual_magnitude(x), 15u));
         own += mag[3 * v + a];
-        enc.encode_bit(m.zero[c], u != 0);
-        if(u == 0) continue;
-        enc.encode_bit(m.sign[a], x < 0);
-        enc.encode_bit(m.gt1[c], u > 1);
-        if(u == 1) continue;
-        enc.encode_bit(m.gt2[c], u > 2);
-        if(u == 2) continue;
-        enc.encode_unsigned(m.escape[a][nc[a] >= 4 ? 1 : 0], u - 3);
       }
     }
   }
+}
+
+/// Symbol counts of every context (the encoder's first pass).
+struct Residual_counts
+{
+  std::array<std::array<std::uint64_t, residual_symbols>, residual_contexts> value{};
+  std::array<std::array<std::uint64_t, residual_escape_symbols>, 3> escape{};
+};
+
+inline void count_residuals(const Vertex_adjacency& adj, const std::int32_t* values, std::size_t V, std::size_t frames,
+                            Residual_counts& counts)
+{
+  std::vector<std::uint8_t> mag(3 * V);
+  for_each_residual(adj, values, V, frames, mag.data(), [&](unsigned c, unsigned a, std::int32_t n) {
+    const unsigned s = residual_symbol(n);
+    ++counts.value[c][s];
+    if(s == 0 || s == 30) ++counts.escape[a][bit_length(residual_magnitude(n) - 15)];
+  });
+}
+
+/// The static distributions of a residual section (unused contexts have invalid tables).
+struct Residual_tables
+{
+  std::vector<Rans_table> value = std::vector<Rans_table>(residual_contexts);
+  std::vector<Rans_table> escape = std::vector<Rans_table>(3);
+};
+
+inline Residual_tables residual_tables_from_counts(const Residual_counts& counts)
+{
+  Residual_tables t;
+  std::uint32_t freq[rans_max_symbols];
+  for(unsigned c = 0; c < residual_contexts; ++c)
+    if(normalize_rans_frequencies(counts.value[c].data(), residual_symbols, freq)) t.value[c].set(freq, residual_symbols);
+  for(unsigned a = 0; a < 3; ++a)
+    if(normalize_rans_frequencies(counts.escape[a].data(), residual_escape_symbols, freq))
+      t.escape[a].set(freq, residual_escape_symbols);
+  return t;
+}
+
+/// The tables, range coded: per table a used bit, then all frequencies but the last (implied).
+inline std::vector<std::uint8_t> write_residual_tables(const Residual_tables& t)
+{
+  Range_encoder enc;
+  Adaptive_bit_model used;
+  Adaptive_integer_model frequency;
+  auto write = [&](const Rans_table& table, unsigned n) {
+    enc.encode_bit(used, table.valid() ? 1u : 0u);
+    if(!table.valid()) return;
+    for(unsigned s = 0; s + 1 < n; ++s) enc.encode_unsigned(frequency, table.frequency(s));
+  };
+  for(const Rans_table& table : t.value) write(table, residual_symbols);
+  for(const Rans_table& table : t.escape) write(table, residual_escape_symbols);
+  return enc.finish();
+}
+
+inline Residual_tables read_residual_tables(const std::uint8_t* data, std::size_t size)
+{
+  Residual_tables t;
+  Range_decoder dec(data, size);
+  Adaptive_bit_model used;
+  Adaptive_integer_model frequency;
+  auto read = [&](Rans_table& table, unsigned n) {
+    if(!dec.decode_bit(used)) return;
+    std::uint32_t freq[rans_max_symbols];
+    std::uint32_t sum = 0;
+    for(unsigned s = 0; s + 1 < n; ++s) {
+      freq[s] = (std::min)(dec.decode_unsigned(frequency), rans_total);
+      sum += freq[s];
+    }
+    freq[n - 1] = sum <= rans_total ? rans_total - sum : 0;
+    if(!table.set(freq, n)) {
+      dec.check("compressed mesh sequence: section residuals: tables");
+      throw Corrupted_stream_error("compressed mesh sequence: section residuals: invalid frequency table");
+    }
+  };
+  for(Rans_table& table : t.value) read(table, residual_symbols);
+  for(Rans_table& table : t.escape) read(table, residual_escape_symbols);
+  dec.check("compressed mesh sequence: section residuals: tables");
+  return t;
+}
+
+/// Codes the quantized residuals of `frames` consecutive frames (3 V values each) as one chunk.
+inline std::vector<std::uint8_t> encode_residual_chunk(const Residual_tables& t, const Vertex_adjacency& adj,
+                                                       const std::int32_t* values, std::size_t V, std::size_t frames)
+{
+  Rans_encoder enc(3 * V * frames);
+  std::vector<std::uint8_t> mag(3 * V);
+  for_each_residual(adj, values, V, frames, mag.data(), [&](unsigned c, unsigned a, std::int32_t n) {
+    const unsigned s = residual_symbol(n);
+    enc.put_symbol(t.value[c], s);
+    if(s == 0 || s == 30) {
+      const std::uint32_t e = residual_magnitude(n) - 15;
+      const unsigned b = bit_length(e);
+      enc.put_symbol(t.escape[a], b);
+      if(b >= 2) enc.put_bits(e, b - 1);
+    }
+  });
   return enc.finish();
 }
 
 /// Decodes one chunk of `frames` frames into `values` (3 V per frame).
-inline void decode_residual_chunk(const Vertex_adjacency& adj, const std::uint8_t* data, std::size_t size, std::size_t V,
-                                  std::size_t frames, std::int32_t* values)
+inline void decode_residual_chunk(const Residual_tables& t, const Vertex_adjacency& adj, const std::uint8_t* data,
+                                  std::size_t size, std::size_t V, std::size_t frames, std::int32_t* values)
 {
-  Range_decoder dec(data, size);
-  Residual_models m;
+  const char* what = "compressed mesh sequence: section residuals";
+  Rans_decoder dec(data, size);
   std::vector<std::uint8_t> mag(3 * V);
   for(std::size_t f = 0; f < frames; ++f) {
     std::int32_t* n = values + 3 * V * f;
@@ -121,32 +220,28 @@ inline void decode_residual_chunk(const Vertex_adjacency& adj, const std::uint8_
       neighbour_classes(adj, mag.data(), v, nc);
       unsigned own = 0;
       for(unsigned a = 0; a < 3; ++a) {
-        const unsigned c = residual_context(a, nc[a], own);
-        std::uint32_t u = 0;
-        unsigned negative = 0;
-        if(dec.decode_bit(m.zero[c])) {
-          negative = dec.decode_bit(m.sign[a]);
-          u = 1;
-          if(dec.decode_bit(m.gt1[c])) {
-            u = 2;
-            if(dec.decode_bit(m.gt2[c])) {
-              const std::uint32_t e = dec.decode_unsigned(m.escape[a][nc[a] >= 4 ? 1 : 0]);
-              if(e > (1u << 30)) {
-                dec.check("residuals");
-                throw Corrupted_stream_error("compressed mesh sequence: section residuals: residual out of range");
-              }
-              u = e + 3;
-            }
-          }
+        const Rans_table& table = t.value[residual_context(a, nc[a], own)];
+        if(!table.valid()) throw Corrupted_stream_error(std::string(what) + ": a value in a context without a table");
+        const unsigned s = dec.get_symbol(table);
+        std::int32_t x = std::int32_t(s) - 15;
+        std::uint32_t u = residual_magnitude(x);
+        if(s == 0 || s == 30) {
+          const Rans_table& escape = t.escape[a];
+          if(!escape.valid()) throw Corrupted_stream_error(std::string(what) + ": an escape without a table");
+          const unsigned b = dec.get_symbol(escape);
+          const std::uint32_t e = b < 2 ? b : (1u << (b - 1)) | dec.get_bits(b - 1);
+          if(e > (1u << 30)) throw Corrupted_stream_error(std::string(what) + ": residual out of range");
+          u = 15 + e;
+          x = s == 0 ? -std::int32_t(u) : std::int32_t(u);
         }
         mag[3 * v + a] = static_cast<std::uint8_t>((std::min)(u, 15u));
         own += mag[3 * v + a];
-        n[3 * v + a] = negative ? -std::int32_t(u) : std::int32_t(u);
+        n[3 * v + a] = x;
       }
     }
-    if(dec.failed()) dec.check("residuals"); // garbage: stop at the end of the frame
+    if(dec.failed()) dec.check(what); // garbage: stop at the end of the frame
   }
-  dec.check("residuals");
+  dec.check(what);
 }
 
 /// Frames per chunk: enough coordinates per chunk (about 2^14) that the models' learning
@@ -183,40 +278,51 @@ std::vector<std::vector<std::uint8_t> > encode_chunks_in_parallel(std::size_t fr
   return chunks;
 }
 
-/// The coded chunks of `values` ((F-1) frames of 3 V), in parallel on up to `threads` threads.
-inline std::vector<std::vector<std::uint8_t> > encode_residual_chunks(const Vertex_adjacency& adj, const std::int32_t* values,
-                                                                      std::size_t V, std::size_t coded_frames,
-                                                                      std::size_t frames_per_chunk, unsigned threads)
+/// The tables and coded chunks of `values` ((F-1) frames of 3 V), the chunks in parallel on up
+/// to `threads` threads.
+inline std::pair<std::vector<std::uint8_t>, std::vector<std::vector<std::uint8_t> > >
+encode_residuals(const Vertex_adjacency& adj, const std::int32_t* values, std::size_t V, std::size_t coded_frames,
+                 std::size_t frames_per_chunk, unsigned threads)
 {
-  return encode_chunks_in_parallel(coded_frames, frames_per_chunk, threads, [&](std::size_t f0, std::size_t n) {
-    return encode_residual_chunk(adj, values + 3 * V * f0, V, n);
-  });
+  Residual_counts counts;
+  count_residuals(adj, values, V, coded_frames, counts);
+  const Residual_tables tables = residual_tables_from_counts(counts);
+  return std::make_pair(write_residual_tables(tables),
+                        encode_chunks_in_parallel(coded_frames, frames_per_chunk, threads, [&](std::size_t f0, std::size_t n) {
+                          return encode_residual_chunk(tables, adj, values + 3 * V * f0, V, n);
+                        }));
 }
 
-inline std::vector<std::uint8_t> write_residual_section(const double step[3], std::size_t frames_per_chunk,
-                                                        const std::vector<std::vector<std::uint8_t> >& chunks)
+/// The residual section (lossless coder: no tables).
+inline Section_payload write_residual_section(const double step[3], const std::vector<std::uint8_t>& tables,
+                                              std::size_t frames_per_chunk,
+                                              const std::vector<std::vector<std::uint8_t> >& chunks)
 {
   std::vector<std::uint8_t> out;
   Byte_writer w(out);
   for(int a = 0; a < 3; ++a) w.write_f64(step[a]);
+  w.write_varint(tables.size());
+  w.write_bytes(tables);
   w.write_varint(frames_per_chunk);
-  w.write_varint(chunks.size());
-  for(const auto& c : chunks) w.write_varint(c.size());
-  for(const auto& c : chunks) w.write_bytes(c);
-  return out;
+  return chunked_section(std::move(out), chunks);
 }
 
-/// Where the chunks of a residual section are, read and checked.
+/// Where the parts of a residual section are, read and checked (chunk CRCs excepted: they are
+/// checked when a chunk is decoded).
 struct Residual_section_index
 {
   double step[3] = {1, 1, 1};
+  const std::uint8_t* tables = nullptr;
+  std::size_t tables_size = 0;
   std::size_t frames_per_chunk = 1;
-  std::vector<const std::uint8_t*> chunk;
-  std::vector<std::size_t> chunk_size;
+  Chunk_index chunks;
+
+  /// frames [first, first + count) of chunk `c` (frames counted from the first coded one).
+  std::size_t first_frame(std::size_t c) const { return c * frames_per_chunk; }
 };
 
-inline Residual_section_index read_residual_index(const std::uint8_t* data, std::size_t size, std::size_t V,
-                                                  std::size_t coded_frames)
+inline Residual_section_index read_residual_index(const std::uint8_t* data, std::size_t size, std::size_t checked_prefix,
+                                                  std::size_t V, std::size_t coded_frames)
 {
   Byte_reader r(data, size, "compressed mesh sequence: section residuals");
   Residual_section_index ix;
@@ -224,22 +330,17 @@ inline Residual_section_index read_residual_index(const std::uint8_t* data, std:
     ix.step[a] = r.read_f64();
     if(!std::isfinite(ix.step[a]) || !(ix.step[a] > 0)) r.fail("invalid quantizer step");
   }
+  ix.tables_size = std::size_t(r.read_count(r.remaining(), "tables length"));
+  ix.tables = r.read_bytes(ix.tables_size);
   ix.frames_per_chunk = std::size_t(r.read_count(max_stream_frames, "frames per chunk"));
   if(ix.frames_per_chunk == 0) r.fail("zero frames per chunk");
-  const std::uint64_t C = r.read_count(max_stream_frames, "number of chunks");
-  if(C != (coded_frames + ix.frames_per_chunk - 1) / ix.frames_per_chunk)
-    r.fail("the number of chunks (" + std::to_string(C) + ") does not match the frames");
-  if(C > r.remaining()) r.fail("truncated chunk index");
-  std::vector<std::uint64_t> lengths(C);
-  for(std::uint64_t c = 0; c < C; ++c) lengths[c] = r.read_count(size, "chunk length");
+  const std::uint64_t C = (coded_frames + ix.frames_per_chunk - 1) / ix.frames_per_chunk;
+  ix.chunks = read_chunk_index(r, C, checked_prefix, "residuals");
   for(std::uint64_t c = 0; c < C; ++c) {
     const std::size_t f0 = std::size_t(c) * ix.frames_per_chunk;
     const std::size_t nf = (std::min)(coded_frames, f0 + ix.frames_per_chunk) - f0;
-    check_work_bound(3 * std::uint64_t(V) * nf, lengths[c], "residual chunk");
-    ix.chunk.push_back(r.read_bytes(std::size_t(lengths[c])));
-    ix.chunk_size.push_back(std::size_t(lengths[c]));
+    check_work_bound(3 * std::uint64_t(V) * nf, ix.chunks.size[c], "residual chunk");
   }
-  if(!r.at_end()) r.fail("unexpected bytes after the last chunk");
   return ix;
 }
 

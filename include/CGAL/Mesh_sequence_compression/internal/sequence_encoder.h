@@ -175,13 +175,13 @@ inline std::vector<std::uint8_t> encode_sequence(const Mesh_sequence& seq, const
   // Reference frame: the decoder's frame 0 is what everything is fitted against.
   progress("reference frame", 0);
   std::vector<double> frame0;
-  const std::vector<std::uint8_t> reference =
-    encode_reference_frame(V, seq.triangles(), seq.frame(0), settings.reference_bits, frame0);
+  const Section_payload reference =
+    whole_section(encode_reference_frame(V, seq.triangles(), seq.frame(0), settings.reference_bits, frame0));
   clock.lap("reference_frame");
 
   progress("key vector", 0);
   const Vertex_adjacency adj(V, seq.triangles());
-  const std::vector<std::uint8_t> keys = encode_key_vector(adj, cluster, K);
+  const Section_payload keys = whole_section(encode_key_vector(adj, cluster, K));
   clock.lap("key_vector");
 
   progress("transforms", 0);
@@ -193,13 +193,13 @@ inline std::vector<std::uint8_t> encode_sequence(const Mesh_sequence& seq, const
   set_scale(m, frame0.data());
   set_cluster_geometry(m, frame0.data());
   fit_transforms(m, frame0.data(), seq.coordinates().data());
-  const std::vector<std::uint8_t> transforms = encode_transforms(m);
+  const Section_payload transforms = encode_transforms(m);
   clock.lap("transforms");
 
   progress("weights", 0);
   const double reference_step = m.scale * std::ldexp(1.0, -int(settings.reference_bits));
   fit_weights(m, frame0.data(), seq.coordinates().data(), reference_step * reference_step);
-  const std::vector<std::uint8_t> weights = encode_weights(m, adj);
+  const Section_payload weights = whole_section(encode_weights(m, adj));
   clock.lap("weights");
 
   Stream_header header;
@@ -209,7 +209,7 @@ inline std::vector<std::uint8_t> encode_sequence(const Mesh_sequence& seq, const
   header.number_of_clusters = K;
   header.reference_bits = static_cast<std::uint8_t>(settings.reference_bits);
   header.side_information_bits = static_cast<std::uint8_t>(settings.side_information_bits);
-  header.residual_coder = settings.lossless ? lossless_float_residual_coder : context_adaptive_residual_coder;
+  header.residual_coder = settings.lossless ? lossless_float_residual_coder : context_rans_residual_coder;
   header.flags = settings.lossless ? std::uint8_t(lossless_stream_flag) : std::uint8_t(0);
   header.target_bpvf = settings.target_bpvf;
   for(std::uint8_t id : {reference_mesh_section, key_vector_section, transforms_section, weights_section, residuals_section}) {
@@ -217,9 +217,9 @@ inline std::vector<std::uint8_t> encode_sequence(const Mesh_sequence& seq, const
     e.id = id;
     header.sections.push_back(e);
   }
-  auto finish_stream = [&](const std::vector<std::uint8_t>& section) {
+  auto finish_stream = [&](const Section_payload& section) {
     progress("writing", 0);
-    const std::vector<const std::vector<std::uint8_t>*> payloads = {&reference, &keys, &transforms, &weights, &section};
+    const std::vector<const Section_payload*> payloads = {&reference, &keys, &transforms, &weights, &section};
     std::vector<std::uint8_t> stream = write_stream(header, payloads);
     stats.bytes = stream.size();
     stats.section_bytes.clear();
@@ -227,8 +227,8 @@ inline std::vector<std::uint8_t> encode_sequence(const Mesh_sequence& seq, const
     for(const Section_entry& s : header.sections) stats.section_bytes.emplace_back(section_name(s.id), std::size_t(s.length));
     const std::uint64_t total_bits = 8 * std::uint64_t(stream.size());
     stats.bpvf = bpvf(total_bits, V, F);
-    stats.bpvf_without_frame0 = bpvf_without_frame0(total_bits, 8 * std::uint64_t(reference.size()), V, F);
-    stats.reference_bits_per_vertex = 8.0 * double(reference.size()) / double(V);
+    stats.bpvf_without_frame0 = bpvf_without_frame0(total_bits, 8 * std::uint64_t(reference.bytes.size()), V, F);
+    stats.reference_bits_per_vertex = 8.0 * double(reference.bytes.size()) / double(V);
     return stream;
   };
 
@@ -249,8 +249,8 @@ inline std::vector<std::uint8_t> encode_sequence(const Mesh_sequence& seq, const
     progress("residuals", 0);
     const std::size_t G = default_frames_per_chunk(V);
     const double unit[3] = {1, 1, 1};
-    const std::vector<std::uint8_t> section =
-      write_residual_section(unit, G, encode_lossless_chunks(adj, d.data(), V, F, G, settings.threads));
+    const Section_payload section =
+      write_residual_section(unit, std::vector<std::uint8_t>(), G, encode_lossless_chunks(adj, d.data(), V, F, G, settings.threads));
     stats.rate_control_iterations = 0;
     clock.lap("residuals");
     std::vector<std::uint8_t> stream = finish_stream(section);
@@ -281,25 +281,25 @@ inline std::vector<std::uint8_t> encode_sequence(const Mesh_sequence& seq, const
 
   // Rate control on the real coded size.
   progress("rate control", 0);
-  const std::size_t fixed_bytes = reference.size() + keys.size() + transforms.size() + weights.size();
+  const std::size_t fixed_bytes = reference.bytes.size() + keys.bytes.size() + transforms.bytes.size() + weights.bytes.size();
   // Bytes of the stream for a given residual section; the header's size depends on the
   // section lengths (varints), so it is counted as write_stream() writes it.
-  auto total_bytes = [&](const std::vector<std::uint8_t>& residual_section) {
+  auto total_bytes = [&](const Section_payload& residual_section) {
     std::vector<std::uint8_t> body;
     Byte_writer b(body);
     b.write_varint(V); b.write_varint(F); b.write_varint(header.number_of_triangles); b.write_varint(K);
     b.write_u32(0); b.write_f64(0); b.write_varint(header.sections.size());
-    for(std::size_t len : {reference.size(), keys.size(), transforms.size(), weights.size(), residual_section.size()}) {
-      b.write_u8(0); b.write_varint(len); b.write_u32(0);
+    for(const Section_payload* p : {&reference, &keys, &transforms, &weights, &residual_section}) {
+      b.write_u8(0); b.write_varint(p->bytes.size()); b.write_varint(p->checked_prefix); b.write_u32(0);
     }
-    return 14 + body.size() + fixed_bytes + residual_section.size();
+    return 14 + body.size() + fixed_bytes + residual_section.bytes.size();
   };
 
   const double target_bits = settings.target_bpvf * double(V) * double(F);
   const double aim = 0.99 * target_bits, lo_ok = 0.98 * target_bits, hi_ok = 1.005 * target_bits;
   const std::size_t frames_per_chunk = default_frames_per_chunk(V);
   std::vector<std::int32_t> q(n);
-  std::vector<std::uint8_t> section;
+  Section_payload section;
   double last_x = std::numeric_limits<double>::quiet_NaN();
   std::array<double, 3> base{{1, 1, 1}};
   double steps[3] = {1, 1, 1};
@@ -309,8 +309,8 @@ inline std::vector<std::uint8_t> encode_sequence(const Mesh_sequence& seq, const
     const double inv[3] = {1 / steps[0], 1 / steps[1], 1 / steps[2]};
     for(std::size_t j = 0; j < n; j += 3)
       for(int a = 0; a < 3; ++a) q[j + a] = quantize_residual(residual[j + a], inv[a], settings.rounding);
-    section = write_residual_section(steps, frames_per_chunk,
-                                     encode_residual_chunks(adj, q.data(), V, coded, frames_per_chunk, settings.threads));
+    const auto coded_residuals = encode_residuals(adj, q.data(), V, coded, frames_per_chunk, settings.threads);
+    section = write_residual_section(steps, coded_residuals.first, frames_per_chunk, coded_residuals.second);
     last_x = x;
     ++iterations;
     progress("rate control", (std::min)(1.0, double(iterations) / 12.0));
