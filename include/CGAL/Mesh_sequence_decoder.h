@@ -192,24 +192,35 @@ public:
     std::vector<double>& prediction = prediction_;
     prediction.resize(3 * V);
     if(lossless()) {
-      // Every frame is coded, frame 0 against the reference frame's positions.
+      // Every frame is coded, frame 0 against the reference frame's positions; a frame may
+      // refer to the earlier frames of its chunk, so the chunk is decoded from its start (and
+      // kept: the next frames continue it).
       for(std::size_t f = first; f < last; ++f) {
         const std::size_t c = f / G;
         const std::size_t f0 = c * G, nf = (std::min)(number_of_frames(), f0 + G) - f0;
-        if(c != loaded_chunk_) {
-          loaded_chunk_ = std::size_t(-1);
+        if(!lossless_chunk_ || loaded_chunk_ != c) {
+          lossless_chunk_.reset();
           ix.chunks.check(c);
-          lossless_values_.resize(3 * V * nf);
-          MSCI::decode_lossless_chunk(adjacency(), ix.chunks.data[c], ix.chunks.size[c], V, nf, lossless_values_.data());
+          lossless_chunk_ = std::make_shared<MSCI::Lossless_chunk_decoder>(
+            adjacency(), m.cluster, m.K, ix.chunks.data[c], ix.chunks.size[c], V, f0, nf);
           loaded_chunk_ = c;
         }
-        if(f == 0) std::copy(ref.positions.begin(), ref.positions.end(), prediction.begin());
-        else {
-          MSCI::decode_transform_chunk(m, f);
-          MSCI::predict_frame(m, ref.positions.data(), f, prediction.data());
+        try {
+          while(lossless_chunk_->decoded() <= f - f0) {
+            const std::size_t g = f0 + lossless_chunk_->decoded();
+            if(g == 0) std::copy(ref.positions.begin(), ref.positions.end(), prediction.begin());
+            else {
+              MSCI::decode_transform_chunk(m, g);
+              MSCI::predict_frame(m, ref.positions.data(), g, prediction.data());
+            }
+            lossless_chunk_->decode_next(prediction.data());
+          }
+        } catch(...) {
+          lossless_chunk_.reset();
+          throw;
         }
-        MSCI::reconstruct_lossless_frame(prediction.data(), lossless_values_.data() + 3 * V * (f - f0), V,
-                                         xyz + 3 * V * (f - first));
+        const float* x = lossless_chunk_->frame(f - f0);
+        std::copy(x, x + 3 * V, xyz + 3 * V * (f - first));
       }
       return;
     }
@@ -337,7 +348,7 @@ private:
   mutable std::shared_ptr<Mesh_sequence_compression::internal::Residual_tables> residual_tables_;
   mutable std::vector<double> prediction_;
   mutable std::vector<std::int32_t> chunk_values_;
-  mutable std::vector<std::int64_t> lossless_values_;
+  mutable std::shared_ptr<Mesh_sequence_compression::internal::Lossless_chunk_decoder> lossless_chunk_;
   mutable std::size_t loaded_chunk_ = std::size_t(-1);
 };
 

@@ -32,6 +32,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -525,31 +526,82 @@ MSC_TEST_CASE("lossless: float32 input decodes bit for bit, frame 0 included, ed
   MSC_CHECK(std::signbit(edge_decoded.frame(0)[0]) && edge_decoded.frame(0)[0] == 0);
   MSC_CHECK(!std::signbit(edge_decoded.frame(0)[3 * 1 + 1]));
 
-  // The largest differences (|d| near 2^32: -FLT_MAX predicted +FLT_MAX) through the coder itself, with
-  // predictions beyond the float range or NaN (clamped identically on both sides).
+  // The largest differences (|d| near 2^32: -FLT_MAX predicted +FLT_MAX) through the chunk coder
+  // itself, with predictions beyond the float range or NaN (clamped identically on both sides),
+  // under every prediction mode of the second frame (whose temporal modes then carry infinite
+  // and NaN residuals).
   {
     const MSC::internal::Vertex_adjacency adj(V, seq.triangles());
+    const std::size_t N = 3 * V;
     const float big = std::numeric_limits<float>::max();
-    std::vector<double> x(3 * V), p(3 * V), back(3 * V);
-    for(std::size_t j = 0; j < 3 * V; ++j) {
+    std::vector<double> x(2 * N), p(2 * N), r(2 * N);
+    for(std::size_t j = 0; j < N; ++j) {
       x[j] = seq.frame(1)[j];
       p[j] = seq.frame(2)[j];
+      x[N + j] = seq.frame(3)[j];
+      p[N + j] = seq.frame(4)[j];
     }
     x[0] = big; p[0] = -double(big);
     x[1] = -big; p[1] = 1e300;
     x[2] = -0.0; p[2] = std::numeric_limits<double>::quiet_NaN();
     x[3] = double(std::numeric_limits<float>::denorm_min()); p[3] = -double(big);
     x[4] = 0.0; p[4] = -0.0;
-    std::vector<std::int64_t> d(3 * V), d2(3 * V);
-    for(std::size_t j = 0; j < 3 * V; ++j) d[j] = MSC::internal::lossless_difference(x[j], p[j]);
-    MSC_CHECK(d[0] == 0xFEFFFFFFLL && d[1] == -0xFEFFFFFFLL);
-    const std::vector<std::uint8_t> chunk = MSC::internal::encode_lossless_chunk(adj, d.data(), V, 1);
-    MSC::internal::decode_lossless_chunk(adj, chunk.data(), chunk.size(), V, 1, d2.data());
-    MSC_CHECK(d == d2);
-    MSC::internal::reconstruct_lossless_frame(p.data(), d2.data(), V, back.data());
-    bool same = true;
-    for(std::size_t j = 0; j < 3 * V; ++j) same = same && std::memcmp(&x[j], &back[j], sizeof(double)) == 0;
-    MSC_CHECK(same);
+    x[N + 5] = -big; p[N + 5] = double(big);
+    MSC_CHECK(MSC::internal::lossless_difference(x[0], p[0]) == 0xFEFFFFFFLL);
+    MSC_CHECK(MSC::internal::lossless_difference(x[1], p[1]) == -0xFEFFFFFFLL);
+    for(std::size_t j = 0; j < 2 * N; ++j) r[j] = x[j] - p[j];
+    const std::vector<std::uint32_t> one_cluster(V, 0);
+    for(unsigned mode = 0; mode < MSC::internal::lossless_modes; ++mode) {
+      if(!MSC::internal::lossless_mode_available(mode, 1)) continue;
+      MSC::internal::Lossless_plan plan;
+      plan.frames_per_chunk = 2;
+      plan.K = 1;
+      plan.mode = {std::uint8_t(MSC::internal::lossless_motion), std::uint8_t(mode)};
+      plan.reference = {0, 0};
+      const std::vector<std::uint8_t> chunk =
+        MSC::internal::encode_lossless_chunk(adj, one_cluster, plan, x.data(), p.data(), r.data(), V, 0, 2);
+      MSC::internal::Lossless_chunk_decoder dec(adj, one_cluster, 1, chunk.data(), chunk.size(), V, 0, 2);
+      dec.decode_next(p.data());
+      dec.decode_next(p.data() + N);
+      bool same = true;
+      for(std::size_t j = 0; j < 2 * N; ++j) {
+        const float back = dec.frame(j / N)[j % N], in = static_cast<float>(x[j]);
+        same = same && std::memcmp(&back, &in, sizeof(float)) == 0;
+      }
+      MSC_CHECK(same);
+    }
+    // Hand-made chunks no encoder writes: a temporal mode at the chunk's first frame, a copy of
+    // a frame before the chunk.
+    {
+      namespace MI = MSC::internal;
+      auto lm = std::make_unique<MI::Lossless_models>();
+      MI::Range_encoder enc;
+      enc.encode_symbol(lm->mode[MI::lossless_modes], MI::lossless_temporal);
+      const std::vector<std::uint8_t> bytes = enc.finish();
+      MI::Lossless_chunk_decoder bad(adj, one_cluster, 1, bytes.data(), bytes.size(), V, 0, 1);
+      MSC_CHECK_THROWS(bad.decode_next(p.data()), MSC::Corrupted_stream_error, "before its chunk");
+    }
+    {
+      namespace MI = MSC::internal;
+      auto lm = std::make_unique<MI::Lossless_models>();
+      MI::Range_encoder enc;
+      enc.encode_symbol(lm->mode[MI::lossless_modes], MI::lossless_motion);
+      const std::vector<std::uint8_t> bl(N, 0);
+      for(std::size_t v = 0; v < V; ++v)
+        for(unsigned a = 0; a < 3; ++a) enc.encode_bit(lm->zero[MI::lossless_context(adj, bl.data(), nullptr, v, a)], 0);
+      enc.encode_symbol(lm->mode[MI::lossless_motion], MI::lossless_copy);
+      enc.encode_bit(lm->same_reference, 0);
+      enc.encode_unsigned(lm->reference, 1); // offset 2 from frame 1
+      const std::vector<std::uint8_t> bytes = enc.finish();
+      MI::Lossless_chunk_decoder bad(adj, one_cluster, 1, bytes.data(), bytes.size(), V, 0, 2);
+      bad.decode_next(p.data());
+      MSC_CHECK(bad.decoded() == 1);
+      MSC_CHECK_THROWS(bad.decode_next(p.data() + N), MSC::Corrupted_stream_error, "outside its chunk");
+    }
+    // A chunk longer than the decoder's limit is refused before any allocation.
+    MSC_CHECK_THROWS(MSC::internal::Lossless_chunk_decoder(adj, one_cluster, 1, nullptr, 0, V, 0,
+                                                           std::size_t(MSC::internal::max_lossless_chunk_coordinates / N + 1)),
+                     MSC::Corrupted_stream_error, "limit");
   }
 
   // Double input that float32 cannot hold is refused in lossless mode, coded in lossy mode.
@@ -563,6 +615,37 @@ MSC_TEST_CASE("lossless: float32 input decodes bit for bit, frame 0 included, ed
     bad[i] = char(bad[i] ^ 0x10);
     MSC_CHECK_THROWS(decode_string(bad), MSC::Corrupted_stream_error, "");
   }
+}
+
+MSC_TEST_CASE("lossless: a repeated cycle is found (copies of earlier frames), long chunks decode in any order")
+{
+  const MSC::Mesh_sequence base = to_float32(sample());
+  const std::size_t V = base.number_of_vertices();
+  // 24 frames, then the same 24 again (a looping animation) with one coordinate moved by one
+  // float step per repeated frame.
+  MSC::Mesh_sequence half(V, base.triangles()), cycle(V, base.triangles());
+  for(std::size_t f = 0; f < 48; ++f) {
+    std::vector<double> c(base.frame(f % 24), base.frame(f % 24) + 3 * V);
+    if(f >= 24) c[3 * f] = double(std::nextafter(static_cast<float>(c[3 * f]), 1e9f));
+    if(f < 24) half.append_frame(c.data());
+    cycle.append_frame(c.data());
+  }
+  const std::vector<std::size_t> clusters = octant_clusters(base);
+  const std::string h = encode_lossless(half, clusters), c = encode_lossless(cycle, clusters);
+  std::cout << "  24 frames: " << h.size() << " bytes; twice: " << c.size() << " bytes" << std::endl;
+  MSC_CHECK(c.size() < h.size() + h.size() / 10); // the second period costs less than a tenth of the first
+  const CGAL::Mesh_sequence_decoder decoder(to_bytes(c));
+  const MSC::Mesh_sequence all = decoder.decode();
+  MSC_CHECK(same_float32_bits(cycle, all));
+  // Random access backwards, within and across chunks: each frame as in the whole.
+  bool same = true;
+  for(std::size_t f = 48; f-- > 0;) {
+    const MSC::Mesh_sequence part = decoder.decode_frames(f, f + 1);
+    same = same && std::equal(part.frame(0), part.frame(0) + 3 * V, all.frame(f));
+  }
+  MSC_CHECK(same);
+  const MSC::Mesh_sequence tail = CGAL::Mesh_sequence_decoder(to_bytes(c)).decode_frames(40, 48);
+  MSC_CHECK(std::equal(tail.frame(0), tail.frame(0) + 8 * 3 * V, all.frame(40)));
 }
 
 MSC_TEST_CASE("the default segmentation runs when no cluster map is given")
@@ -619,10 +702,16 @@ MSC_TEST_CASE("data/rate control and round trips on the shared sequences, 2 to 1
   }
 }
 
-MSC_TEST_CASE("data/lossless round trips of the shared sequences are bit-exact and smaller than raw float32")
+MSC_TEST_CASE("data/lossless round trips of the shared sequences are bit-exact and smaller than xz -9 of the PC2 file")
 {
   const std::filesystem::path dir = msc_test::require_data_dir();
-  for(const std::string name : {"cow", "dance", "chicken_crossing", "horse_gallop", "samba"}) {
+  // Bytes of `cat PC2... | xz -9 -c | wc -c` on the shared files (xz 5.4.1, measured once; the
+  // files are fixed). zstd -19 --long is larger on all five.
+  const std::pair<const char*, std::size_t> xz_bytes[] = {{"cow", 4615224},          {"dance", 10442728},
+                                                         {"chicken_crossing", 8515272}, {"horse_gallop", 1985964},
+                                                         {"samba", 9211000}};
+  for(const auto& entry : xz_bytes) {
+    const std::string name = entry.first;
     const std::string obj = (dir / name / (name + "_frame0000.obj")).string();
     if(!std::filesystem::exists(obj)) continue;
     std::vector<std::string> pc2;
@@ -644,9 +733,10 @@ MSC_TEST_CASE("data/lossless round trips of the shared sequences are bit-exact a
     encoder.encode(seq, os);
     const CGAL::Mesh_sequence_decoder decoder(to_bytes(os.str()));
     const std::size_t raw = 12 * seq.number_of_vertices() * seq.number_of_frames();
-    std::cout << "  " << name << ": lossless " << os.str().size() << " bytes, raw float32 " << raw << " bytes" << std::endl;
+    std::cout << "  " << name << ": lossless " << os.str().size() << " bytes, xz -9 " << entry.second << " bytes, raw float32 "
+              << raw << " bytes" << std::endl;
     MSC_CHECK(same_float32_bits(seq, decoder.decode()));
-    MSC_CHECK(os.str().size() < raw);
+    MSC_CHECK(os.str().size() < entry.second);
   }
 }
 

@@ -233,24 +233,29 @@ inline std::vector<std::uint8_t> encode_sequence(const Mesh_sequence& seq, const
   };
 
   if(settings.lossless) {
-    // Every frame, frame 0 included (predicted by its dequantized positions), against the
-    // float32 rounding of its prediction; no rate control (the target is ignored).
+    // Every frame, frame 0 included, against the float32 rounding of a prediction chosen per
+    // frame and cluster among the motion model's (frame 0: its dequantized positions) and
+    // those from the exact earlier frames of its chunk; no rate control (the target is ignored).
     progress("prediction", 0);
-    std::vector<std::int64_t> d(3 * V * F);
-    std::vector<double> p(3 * V);
+    const std::size_t N = 3 * V;
+    std::vector<double> motion(N * F), residual(N * F);
+    const double* x = seq.coordinates().data();
     for(std::size_t i = 0; i < F; ++i) {
-      if(i == 0) p = frame0;
-      else predict_frame(m, frame0.data(), i, p.data());
-      const double* x = seq.frame(i);
-      std::int64_t* di = d.data() + 3 * V * i;
-      for(std::size_t j = 0; j < 3 * V; ++j) di[j] = lossless_difference(x[j], p[j]);
+      double* p = motion.data() + N * i;
+      if(i == 0) std::copy(frame0.begin(), frame0.end(), p);
+      else predict_frame(m, frame0.data(), i, p);
+      for(std::size_t j = 0; j < N; ++j) residual[N * i + j] = x[N * i + j] - p[j];
     }
+    const Lossless_plan plan = plan_lossless_coding(adj, cluster, K, x, motion.data(), residual.data(), V, F,
+                                                    default_frames_per_chunk(V), settings.threads);
     clock.lap("prediction");
     progress("residuals", 0);
-    const std::size_t G = default_frames_per_chunk(V);
+    const std::size_t G = plan.frames_per_chunk;
     const double unit[3] = {1, 1, 1};
-    const Section_payload section =
-      write_residual_section(unit, std::vector<std::uint8_t>(), G, encode_lossless_chunks(adj, d.data(), V, F, G, settings.threads));
+    const Section_payload section = write_residual_section(
+      unit, std::vector<std::uint8_t>(), G, encode_chunks_in_parallel(F, G, settings.threads, [&](std::size_t f0, std::size_t n) {
+        return encode_lossless_chunk(adj, cluster, plan, x, motion.data(), residual.data(), V, f0, n);
+      }));
     stats.rate_control_iterations = 0;
     clock.lap("residuals");
     std::vector<std::uint8_t> stream = finish_stream(section);
