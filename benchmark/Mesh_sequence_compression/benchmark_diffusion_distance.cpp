@@ -7,6 +7,8 @@
 // measured in a child process, so that its peak resident memory (VmHWM) is its own.
 //
 //   benchmark_diffusion_distance [--eigenpairs N] [--quick]      (--quick: no 100k sphere)
+// The spheres are then solved again by the single-window method (the fallback of spectrum
+// slicing), so that the speed-up is a ratio measured in the same run.
 // Target (issue 3): 100 eigenpairs of a 100k-vertex mesh in under 15 s on 2 cores, the cost
 // growing close to linearly in V (the printed exponent is log(t2/t1) / log(V2/V1)).
 
@@ -21,6 +23,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -57,8 +60,34 @@ double cpu_seconds()
   return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-// Runs `make` then the eigenpair computation in a child process; the result comes back by pipe.
-Result measure(const std::function<Mesh()>& make, unsigned int n)
+// The eigenpairs of `tm` by the single-window shift-invert solve (the method before spectrum
+// slicing, still the fallback), for a ratio measured in the same run.
+Result single_window(const Mesh& tm, unsigned int n)
+{
+  namespace MSCI = CGAL::Mesh_sequence_compression::internal;
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = cpu_seconds();
+  std::vector<K::Point_3> points(tm.points().begin(), tm.points().end());
+  std::vector<std::array<std::size_t, 3> > triangles;
+  for(Mesh::Face_index f : tm.faces())
+  {
+    std::array<std::size_t, 3> t;
+    std::size_t i = 0;
+    for(Mesh::Vertex_index v : CGAL::vertices_around_face(tm.halfedge(f), tm)) t[i++ % 3] = std::size_t(v);
+    triangles.push_back(t);
+  }
+  MSCI::Laplace_beltrami_matrices lb = MSCI::assemble_laplace_beltrami(points, triangles, K());
+  MSCI::Sparse_component_solver solver(std::move(lb.stiffness), std::move(lb.mass));
+  const MSCI::Component_eigenpairs e = solver.solve_single_window(Eigen::Index(n));
+  Result r{double(points.size()), 0, 0, 0, e.values.size() > 1 ? e.values[1] : 0., 1};
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.cpu = cpu_seconds() - cpu_start;
+  return r;
+}
+
+// Runs `make` then the eigenpair computation (`single`: the single-window solve instead of
+// Heat_kernel_diffusion_distance_3) in a child process; the result comes back by pipe.
+Result measure(const std::function<Mesh()>& make, unsigned int n, bool single = false)
 {
   int fd[2];
   if(pipe(fd) != 0) { std::perror("pipe"); std::exit(1); }
@@ -69,6 +98,13 @@ Result measure(const std::function<Mesh()>& make, unsigned int n)
     Result r{0, 0, 0, 0, 0, 0};
     try {
       const Mesh tm = make();
+      if(single)
+      {
+        r = single_window(tm, n);
+        r.mib = peak_mib();
+        if(write(fd[1], &r, sizeof r) != ssize_t(sizeof r)) std::_Exit(2);
+        std::_Exit(0);
+      }
       const auto start = std::chrono::steady_clock::now();
       const double cpu_start = cpu_seconds();
       const CGAL::Heat_kernel_diffusion_distance_3<Mesh> dd(tm, MSC::parameters::number_of_eigenpairs(n));
@@ -126,6 +162,16 @@ int main(int argc, char** argv)
   if(!quick && spheres.back().ok)
     std::printf("target: %u eigenpairs of the ~100k sphere in < 15 s: %.2f s wall (%.2f s cpu), %s\n", n,
                 spheres.back().seconds, spheres.back().cpu, spheres.back().seconds < 15. ? "met" : "NOT met");
+  // the same spheres by the single-window solve (one Lanczos run below the spectrum): the
+  // ratio of spectrum slicing to it, measured in the same run
+  for(std::size_t i = 0; i < grid.size(); ++i)
+  {
+    const int g = grid[i];
+    const Result r = measure([g]() { return msc_test::to_mesh<Mesh>(msc_test::cube_sphere(g)); }, n, true);
+    std::printf("%-28s %9.0f %9.3f %9.3f %10.1f %12.6f%s   sliced/single: wall %.2f, cpu %.2f\n",
+                ("  single window (cube " + std::to_string(g) + ")").c_str(), r.vertices, r.seconds, r.cpu, r.mib,
+                r.lambda1, r.ok ? "" : "  FAILED", spheres[i].seconds / r.seconds, spheres[i].cpu / r.cpu);
+  }
 
   const char* env = std::getenv("MESH_SEQUENCE_DATA_DIR");
   const std::filesystem::path data = env ? env : MSC_DATA_DIR;

@@ -333,6 +333,86 @@ MSC_TEST_CASE("components/the_N_smallest_of_uneven_components")
   MSC_CHECK(on_strip == 16);
 }
 
+// Spectrum slicing (windows around several shifts, stitched by inertia counts) against a dense
+// solve and the single-window solve, eigenvalue by eigenvalue, on spheres whose clusters of
+// near-multiple (cube-sphere) and exactly multiple (icosphere, icosahedral symmetry)
+// eigenvalues straddle the windows' shifts.
+MSC_TEST_CASE("sphere/spectrum_slicing_matches_dense_and_single_window")
+{
+  namespace MSCI = CGAL::Mesh_sequence_compression::internal;
+  auto matrices = [](const Soup& s) {
+    std::vector<K::Point_3> points;
+    for(const auto& p : s.points) points.emplace_back(p[0], p[1], p[2]);
+    return MSCI::assemble_laplace_beltrami(points, s.triangles, K());
+  };
+  // max over pairs of ||L phi - lambda M phi||_{M^-1} / max(lambda, 1), and max |Phi^T M Phi - I|
+  auto quality = [](const MSCI::Component_eigenpairs& e, const MSCI::Laplace_beltrami_matrices& lb) {
+    const Eigen::MatrixXd r = lb.stiffness * e.vectors - lb.mass.asDiagonal() * e.vectors * e.values.asDiagonal();
+    double residual = 0.;
+    for(Eigen::Index i = 0; i < r.cols(); ++i)
+      residual = (std::max)(residual, (lb.mass.cwiseSqrt().cwiseInverse().asDiagonal() * r.col(i)).norm()
+                                      / (std::max)(1., e.values[i]));
+    const Eigen::MatrixXd g = e.vectors.transpose() * lb.mass.asDiagonal() * e.vectors;
+    return std::make_pair(residual, (g - Eigen::MatrixXd::Identity(g.rows(), g.cols())).cwiseAbs().maxCoeff());
+  };
+
+  { // cube-sphere, 1538 vertices, 60 pairs, 3 windows; shifts inside the clusters l = 3, 6, 7 (dense truth)
+    const MSCI::Laplace_beltrami_matrices lb = matrices(msc_test::cube_sphere(16));
+    const MSCI::Component_eigenpairs dense = MSCI::dense_component_eigenpairs(lb.stiffness, lb.mass);
+    const Eigen::VectorXd& ev = dense.values;
+    MSC_REQUIRE(ev.size() == 1538);
+    // l = 3 holds pairs 9..15, l = 6 pairs 36..48, l = 7 pairs 49..63; each splits into exactly
+    // multiple sub-clusters (cubic symmetry), with a shift between two of them
+    for(int i : {11, 44, 54}) MSC_REQUIRE(ev[i + 1] - ev[i] > 1e-6 * ev[i] && ev[i + 1] - ev[i] < 0.05 * ev[i]);
+    const std::vector<double> shifts = {0.5 * (ev[11] + ev[12]), 0.5 * (ev[44] + ev[45]), 0.5 * (ev[54] + ev[55])};
+    MSCI::Sparse_component_solver solver{Eigen::SparseMatrix<double>(lb.stiffness), Eigen::VectorXd(lb.mass)};
+    MSCI::Component_eigenpairs sliced;
+    MSC_REQUIRE(solver.solve_sliced(60, sliced, shifts)); // the sliced path itself, not its fallback
+    MSC_REQUIRE(sliced.values.size() == 60);
+    MSC_CHECK(sliced.values[0] == 0.);
+    double worst = 0.;
+    for(Eigen::Index i = 1; i < 60; ++i)
+    {
+      worst = (std::max)(worst, relative_error(sliced.values[i], ev[i]));
+      MSC_CHECK(relative_error(sliced.values[i], ev[i]) < 1e-9);
+    }
+    const auto q = quality(sliced, lb);
+    std::cout << "  slicing (cube-sphere, 3 windows): worst relative eigenvalue difference to dense " << worst
+              << ", residual " << q.first << ", orthonormality " << q.second << std::endl;
+    MSC_CHECK(q.first < 1e-7);
+    MSC_CHECK(q.second < 1e-9);
+  }
+
+  { // icosphere, 2562 vertices, 100 pairs, shifts placed automatically (2 windows); exact
+    // multiplicities 3, 4, 5 from the icosahedral symmetry, against the single-window solve
+    const MSCI::Laplace_beltrami_matrices lb = matrices(msc_test::icosphere(4));
+    MSCI::Sparse_component_solver solver{Eigen::SparseMatrix<double>(lb.stiffness), Eigen::VectorXd(lb.mass)};
+    MSCI::Component_eigenpairs sliced;
+    MSC_REQUIRE(solver.solve_sliced(100, sliced));
+    const MSCI::Component_eigenpairs single = solver.solve_single_window(100);
+    MSC_REQUIRE(sliced.values.size() == 100 && single.values.size() == 100);
+    double worst = 0.;
+    for(Eigen::Index i = 1; i < 100; ++i)
+    {
+      worst = (std::max)(worst, relative_error(sliced.values[i], single.values[i]));
+      MSC_CHECK(relative_error(sliced.values[i], single.values[i]) < 1e-9);
+    }
+    // multiplicities 2l+1 within 1% of l(l+1) for l = 1..4 (the coarse mesh is less accurate above)
+    for(int l = 1; l <= 4; ++l)
+    {
+      const double exact = l * (l + 1.);
+      const auto n = std::count_if(sliced.values.data(), sliced.values.data() + 100,
+                                   [&](double x) { return relative_error(x, exact) < 0.01; });
+      MSC_CHECK(n == 2 * l + 1);
+    }
+    const auto q = quality(sliced, lb);
+    std::cout << "  slicing (icosphere, automatic): worst relative eigenvalue difference to one window " << worst
+              << ", residual " << q.first << ", orthonormality " << q.second << std::endl;
+    MSC_CHECK(q.first < 1e-7);
+    MSC_CHECK(q.second < 1e-9);
+  }
+}
+
 MSC_TEST_CASE("models/surface_mesh_polyhedron_and_kernels_agree")
 {
   typedef CGAL::Simple_cartesian<double> SC;

@@ -6,9 +6,14 @@
 // has exactly one zero eigenvalue (the constant), which we set exactly instead of asking an
 // iterative solver to resolve a null space of unknown dimension.
 //  - a small component (or one for which most eigenpairs are wanted) gets a dense solve;
-//  - a large one gets Spectra's SymGEigsShiftSolver in shift-invert mode, with one sparse
-//    LDL^T factorization of L - sigma M (sigma < 0, so the matrix is positive definite)
-//    reused by every iteration and by any later solve of the same component.
+//  - a large one from which many eigenpairs are wanted gets spectrum slicing: windows of
+//    about 50 eigenpairs, each a shift-invert Lanczos run around its own shift with its own
+//    sparse LDL^T of L - s M, run in parallel; the inertia of the factorizations (Sylvester)
+//    counts the eigenvalues below each shift exactly, which proves the stitched result
+//    complete and free of duplicates (else: the single-window solve below);
+//  - otherwise, Spectra's SymGEigsShiftSolver in shift-invert mode, with one sparse LDL^T
+//    factorization of L - sigma M (sigma < 0, so the matrix is positive definite) reused by
+//    every iteration and by any later solve of the same component.
 // Eigenpairs are shared among components so that the result is the N smallest of the whole
 // mesh: a first share in proportion to area (Weyl's law), then more for a component whose
 // computed eigenpairs were all selected below the global cut.
@@ -17,6 +22,7 @@
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_LAPLACE_BELTRAMI_SPECTRUM_H
 
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
+#include <CGAL/assertions.h>
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -25,11 +31,19 @@
 #include <Spectra/SymGEigsShiftSolver.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
+#include <exception>
+#include <limits>
 #include <memory>
+#include <mutex>
+#include <random>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -155,7 +169,350 @@ inline Component_eigenpairs dense_component_eigenpairs(const Eigen::SparseMatrix
   return e;
 }
 
-/// The smallest eigenpairs of a large component, by shift-invert Lanczos (Spectra).
+/// Spectrum slicing: a component of at least 20 k vertices from which k >= 1.5 slice_size
+/// eigenpairs are wanted is split into about k / slice_size windows, each solved around its own
+/// shift. A Lanczos run with full re-orthogonalisation costs O(n ncv^2), ncv ~ 2.5 times the
+/// window's count, so w windows cost about 1/w of one run in re-orthogonalisation, plus one
+/// factorization each, and run in parallel. 50 (two windows for the default 100 pairs, one per
+/// core here) beat 25 and 34 on the 100k-vertex sphere: below that, the extra factorizations
+/// and the windows' overlaps cost more than the shorter bases save.
+constexpr Eigen::Index slice_size = 50;
+
+/// Convergence tolerance of the Lanczos solves. A Ritz pair (nu, y) of the shift-inverted
+/// operator (S - s I)^{-1}, S = M^{-1/2} L M^{-1/2}, is accepted when ||A y - nu y|| <= tol |nu|
+/// (the test of ARPACK and Spectra; windows tighten it for pairs far from their shift, see
+/// solve_slice()), which bounds the relative error of lambda by about tol, and the angle
+/// error of the eigenvector by tol |nu| / (gap in nu). Windows then take lambda as the Rayleigh
+/// quotient of S, whose error is quadratic in that angle. The diffusion distance, a sum of
+/// exp(-lambda t) phi(u) phi(v), needs far less; the tests compare eigenvalues of different
+/// meshes, kernels and solvers to 1e-9, which this keeps. 1e-8 saved only a few Lanczos steps.
+constexpr double lanczos_tolerance = 1e-10;
+
+/// Runs task(i) for i = 0, 1, ..., count - 1, on up to hardware_concurrency() threads, each
+/// thread taking the next index; rethrows the first exception of a task after all have ended.
+template <typename Task>
+void run_in_parallel(std::size_t count, const Task& task)
+{
+  std::atomic<std::size_t> next(0);
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto worker = [&]() {
+    for(std::size_t i = next++; i < count; i = next++)
+    {
+      try { task(i); }
+      catch(...)
+      {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if(!error) error = std::current_exception();
+      }
+    }
+  };
+  std::size_t threads = (std::min)(count, std::size_t((std::max)(1u, std::thread::hardware_concurrency())));
+  std::vector<std::thread> pool;
+  for(std::size_t t = 1; t < threads; ++t)
+  {
+    try { pool.emplace_back(worker); }
+    catch(const std::system_error&) { break; } // fewer threads, same result
+  }
+  worker();
+  for(std::thread& t : pool) t.join();
+  if(error) std::rethrow_exception(error);
+}
+
+/// LDL^T, without pivoting, of L - s M for any shift s (L, M already in a fill-reducing order).
+/// By Sylvester's law of inertia, the number of negative pivots is the number of eigenvalues
+/// of L phi = lambda M phi below s. With rounding, the computed factors are exactly those of
+/// L - s M + E with |E| <= gamma |L~| |D| |L~^T| (Higham, Accuracy and Stability of Numerical
+/// Algorithms, Thm. 9.3; gamma = c u / (1 - c u), u the unit roundoff, c - 1 the most
+/// off-diagonal entries in a row of L~). In the standard form S = M^{-1/2} L M^{-1/2}, E moves
+/// every eigenvalue by at most radius() = gamma || M^{-1/2} |L~| |D| |L~^T| M^{-1/2} 1 ||_inf
+/// (Weyl), so the count is exact when no eigenvalue lies within radius() of s. A pivot growth
+/// (a near-zero pivot in the middle of the elimination) shows up as a large radius().
+class Shifted_ldlt
+{
+public:
+  /// false if the factorization failed (a zero or non-finite pivot)
+  bool factor(const Eigen::SparseMatrix<double>& stiffness, const Eigen::VectorXd& mass,
+              const Eigen::VectorXd& inv_sqrt_mass, double shift)
+  {
+    m_shift = shift;
+    Eigen::SparseMatrix<double> a = stiffness;
+    for(Eigen::Index i = 0; i < a.rows(); ++i)
+      a.coeffRef(i, i) -= shift * mass[i];
+    m_ldlt.compute(a);
+    if(m_ldlt.info() != Eigen::Success)
+      return false;
+    const Eigen::VectorXd d = m_ldlt.vectorD();
+    if(!d.allFinite())
+      return false;
+    m_below = (d.array() < 0.).count();
+
+    // radius: z = M^{-1/2} |L~| |D| |L~^T| M^{-1/2} 1, with L~ unit lower (strict part stored by column)
+    const Eigen::SparseMatrix<double>& l = m_ldlt.matrixL().nestedExpression();
+    const Eigen::Index n = a.rows();
+    std::vector<Eigen::Index> row_terms(static_cast<std::size_t>(n), 1);
+    Eigen::VectorXd u = inv_sqrt_mass;
+    for(Eigen::Index j = 0; j < n; ++j)
+      for(Eigen::SparseMatrix<double>::InnerIterator it(l, j); it; ++it)
+      {
+        u[j] += std::abs(it.value()) * inv_sqrt_mass[it.row()];
+        ++row_terms[static_cast<std::size_t>(it.row())];
+      }
+    u.array() *= d.array().abs();
+    Eigen::VectorXd z = u;
+    for(Eigen::Index j = 0; j < n; ++j)
+      for(Eigen::SparseMatrix<double>::InnerIterator it(l, j); it; ++it)
+        z[it.row()] += std::abs(it.value()) * u[j];
+    const double c = double(*std::max_element(row_terms.begin(), row_terms.end()));
+    const double cu = c * std::numeric_limits<double>::epsilon() / 2.;
+    m_radius = cu / (1. - cu) * z.cwiseProduct(inv_sqrt_mass).maxCoeff();
+    return std::isfinite(m_radius);
+  }
+
+  double shift() const { return m_shift; }
+  /// number of eigenvalues below shift(), exact if none lies within radius() of it
+  Eigen::Index below() const { return m_below; }
+  double radius() const { return m_radius; }
+  Eigen::Index rows() const { return m_ldlt.rows(); }
+  /// y = (L - s M)^{-1} x
+  void solve(const Eigen::VectorXd& x, Eigen::VectorXd& y) const { y = m_ldlt.solve(x); }
+
+private:
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int> > m_ldlt;
+  double m_shift = 0.;
+  Eigen::Index m_below = 0;
+  double m_radius = 0.;
+};
+
+/// w -= V h, for the re-orthogonalisation of Lanczos: four columns per sweep over w. Eigen's
+/// column-major matrix-vector product (one sweep per column pair, SSE2) was 3 to 5 times
+/// slower here on a 100k x 100 basis; the transposed product V^T w is left to Eigen.
+inline void subtract_combination(const Eigen::Ref<const Eigen::MatrixXd>& v, const Eigen::VectorXd& h,
+                                 Eigen::VectorXd& w)
+{
+  const Eigen::Index n = v.rows(), m = v.cols();
+  double* y = w.data();
+  Eigen::Index j = 0;
+  for(; j + 4 <= m; j += 4)
+  {
+    const double* a = v.col(j).data();
+    const double* b = v.col(j + 1).data();
+    const double* c = v.col(j + 2).data();
+    const double* d = v.col(j + 3).data();
+    const double ha = h[j], hb = h[j + 1], hc = h[j + 2], hd = h[j + 3];
+    for(Eigen::Index i = 0; i < n; ++i)
+      y[i] -= (a[i] * ha + b[i] * hb) + (c[i] * hc + d[i] * hd);
+  }
+  for(; j < m; ++j)
+  {
+    const double* a = v.col(j).data();
+    const double ha = h[j];
+    for(Eigen::Index i = 0; i < n; ++i)
+      y[i] -= a[i] * ha;
+  }
+}
+
+/// The `nev` eigenpairs of largest magnitude of a symmetric operator (`op(x, y)`: y = A x), by
+/// thick-restart Lanczos (K. Wu, H. Simon, SIAM J. Matrix Anal. Appl. 22, 2000) with a basis of
+/// `m` vectors and full re-orthogonalisation (classical Gram-Schmidt after the three-term
+/// recurrence, a second pass when the first removed more than 1 - 1/sqrt(2) of the norm).
+/// A pair (theta, V y) has converged when its residual ||A x - theta x|| = beta |y_m| is at most
+/// tolerance(theta). Returns false if not all converged within `max_restarts` restarts. `seed`
+/// chooses the pseudo-random start vector.
+template <typename Operator, typename Tolerance>
+bool thick_restart_lanczos(const Operator& op, Eigen::Index n, Eigen::Index nev, Eigen::Index m, const Tolerance& tolerance,
+                           int max_restarts, unsigned int seed, Eigen::VectorXd& values, Eigen::MatrixXd& vectors)
+{
+  CGAL_precondition(0 < nev && nev < m && m < n);
+  Eigen::MatrixXd v(n, m + 1);
+  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(m, m); // V^T A V
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uniform(-0.5, 0.5);
+  auto random_orthogonal = [&](Eigen::Index j) { // a unit vector orthogonal to the first j columns
+    Eigen::VectorXd r(n);
+    for(Eigen::Index i = 0; i < n; ++i) r[i] = uniform(rng);
+    for(int pass = 0; pass < 2 && j > 0; ++pass)
+    {
+      const Eigen::VectorXd h = v.leftCols(j).transpose() * r;
+      subtract_combination(v.leftCols(j), h, r);
+    }
+    v.col(j) = r / r.norm();
+  };
+  random_orthogonal(0);
+
+  Eigen::VectorXd w(n), h, h2;
+  Eigen::Index k = 0;   // columns already in the basis (kept Ritz vectors after a restart)
+  double beta = 0.;     // norm of the last residual
+  for(int restart = 0; ; ++restart)
+  {
+    for(Eigen::Index j = k; j < m; ++j)
+    {
+      op(v.col(j), w);
+      double alpha = 0., coupling = 0.;
+      if(j > k) // three-term recurrence first; the projections below then only correct rounding
+      {
+        coupling = beta;
+        w -= coupling * v.col(j - 1);
+        alpha = v.col(j).dot(w);
+        w -= alpha * v.col(j);
+      }
+      const double before = w.norm();
+      h.noalias() = v.leftCols(j + 1).transpose() * w;
+      subtract_combination(v.leftCols(j + 1), h, w);
+      double after = w.norm();
+      if(after < 0.7071 * before)
+      {
+        h2.noalias() = v.leftCols(j + 1).transpose() * w;
+        subtract_combination(v.leftCols(j + 1), h2, w);
+        h += h2;
+        after = w.norm();
+      }
+      h[j] += alpha;
+      if(j > k) h[j - 1] += coupling;
+      t.col(j).head(j + 1) = h;
+      t.row(j).head(j + 1) = h.transpose();
+      if(after > 1e-12 * (std::max)(std::abs(h[j]), before)) // else: an invariant subspace, go on with a new direction
+      {
+        beta = after;
+        v.col(j + 1) = w / beta;
+      }
+      else
+      {
+        beta = 0.;
+        random_orthogonal(j + 1);
+      }
+    }
+
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(t);
+    if(eig.info() != Eigen::Success)
+      return false;
+    const Eigen::VectorXd& theta = eig.eigenvalues();
+    const Eigen::MatrixXd& y = eig.eigenvectors();
+    std::vector<Eigen::Index> order(static_cast<std::size_t>(m));
+    for(Eigen::Index i = 0; i < m; ++i) order[static_cast<std::size_t>(i)] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](Eigen::Index a, Eigen::Index b) { return std::abs(theta[a]) > std::abs(theta[b]); });
+    Eigen::Index converged = 0;
+    for(Eigen::Index i = 0; i < nev; ++i)
+    {
+      const Eigen::Index c = order[static_cast<std::size_t>(i)];
+      if(beta * std::abs(y(m - 1, c)) <= tolerance(theta[c])) ++converged;
+    }
+    if(converged == nev || restart == max_restarts)
+    {
+      if(converged < nev)
+        return false;
+      Eigen::MatrixXd yw(m, nev);
+      values.resize(nev);
+      for(Eigen::Index i = 0; i < nev; ++i)
+      {
+        yw.col(i) = y.col(order[static_cast<std::size_t>(i)]);
+        values[i] = theta[order[static_cast<std::size_t>(i)]];
+      }
+      vectors.noalias() = v.leftCols(m) * yw;
+      return true;
+    }
+    // thick restart: keep the p best Ritz vectors and the residual direction
+    const Eigen::Index p = (std::min)(m - 1, nev + (std::max)(Eigen::Index(1), (std::min)(converged, (m - nev) / 2)));
+    Eigen::MatrixXd yk(m, p);
+    for(Eigen::Index i = 0; i < p; ++i)
+      yk.col(i) = y.col(order[static_cast<std::size_t>(i)]);
+    for(Eigen::Index r = 0; r < n; r += 1024) // in place, by blocks of rows: no second n x p matrix
+    {
+      const Eigen::Index rows = (std::min)(Eigen::Index(1024), n - r);
+      const Eigen::MatrixXd kept = v.block(r, 0, rows, m) * yk;
+      v.block(r, 0, rows, p) = kept;
+    }
+    v.col(p) = v.col(m);
+    t.setZero();
+    for(Eigen::Index i = 0; i < p; ++i)
+      t(i, i) = theta[order[static_cast<std::size_t>(i)]];
+    k = p;
+  }
+}
+
+/// One window of the sliced spectrum: the `nev` eigenpairs nearest to its shift.
+struct Spectrum_slice
+{
+  std::unique_ptr<Shifted_ldlt> factor;
+  Eigen::Index nev = 0;
+  Eigen::VectorXd values;  // ascending
+  Eigen::MatrixXd vectors; // M^{1/2} phi, M-orthonormal phi, in the fill-reducing order
+  bool solved = false;
+  double reach() const // all eigenvalues within this distance of the shift were asked for
+  {
+    return values.size() == 0 ? 0.
+         : (std::max)(factor->shift() - values[0], values[values.size() - 1] - factor->shift());
+  }
+  /// number of values in [lo, hi)
+  Eigen::Index count(double lo, double hi) const
+  {
+    return static_cast<Eigen::Index>(std::count_if(values.data(), values.data() + values.size(),
+                                                   [&](double x) { return lo <= x && x < hi; }));
+  }
+};
+
+/// Shift-invert Lanczos around the slice's shift; `solved` says whether it converged.
+/// `stiffness` and `sqrt_mass` are L and M^{1/2} in the fill-reducing order; `scale` is that of
+/// the smallest non-zero eigenvalues; `seed` chooses the start vector (a retry takes another).
+/// A pair whose residual in S = M^{-1/2} L M^{-1/2} exceeds 1e-6 max(|lambda|, scale) (a
+/// sanity check; it is near 1e-11 in practice) makes the window count as not converged.
+inline void solve_slice(Spectrum_slice& s, const Eigen::SparseMatrix<double>& stiffness, const Eigen::VectorXd& sqrt_mass,
+                        double scale, unsigned int seed)
+{
+  const Eigen::Index n = sqrt_mass.size();
+  const Eigen::Index nev = (std::min)(s.nev, n - 2);
+  const Eigen::Index ncv = (std::min)(n - 1, (5 * nev) / 2 + 10);
+  const double tol = lanczos_tolerance;
+  const Shifted_ldlt& factor = *s.factor;
+  Eigen::VectorXd x(n), y(n);
+  auto op = [&](const Eigen::Ref<const Eigen::VectorXd>& in, Eigen::VectorXd& out) {
+    x = sqrt_mass.cwiseProduct(in); // (S - s I)^{-1} = M^{1/2} (L - s M)^{-1} M^{1/2}
+    factor.solve(x, y);
+    out = sqrt_mass.cwiseProduct(y);
+  };
+  // A residual ||A y - nu y|| <= tol |nu| bounds the error of lambda - shift = 1 / nu by about
+  // tol |lambda - shift|: ask for tol |nu| min(1, max(|lambda|, scale) |nu|) so that the error
+  // is at most tol max(|lambda|, scale), as for a shift at 0 (scale: the first eigenvalues').
+  const double shift = s.factor->shift();
+  auto tolerance = [&](double nu_i) {
+    const double lambda = shift + 1. / nu_i;
+    return tol * std::abs(nu_i) * (std::min)(1., (std::max)(std::abs(lambda), scale) * std::abs(nu_i));
+  };
+  Eigen::VectorXd nu;
+  Eigen::MatrixXd psi;
+  s.solved = thick_restart_lanczos(op, n, nev, ncv, tolerance, 20, seed, nu, psi);
+  if(!s.solved)
+    return;
+  // lambda as the Rayleigh quotient of S rather than shift + 1 / nu: an eigenvector's error
+  // along eigenvalues near the shift (large nu) moves 1 / nu much more than the quotient of S
+  // (by 1e3 on spheres, for pairs far from the shift); the residual of S checks the pair
+  const Eigen::VectorXd inv_sqrt_mass = sqrt_mass.cwiseInverse();
+  Eigen::VectorXd quotient(nu.size());
+  for(Eigen::Index j = 0; j < nu.size(); ++j)
+  {
+    const Eigen::VectorXd phi = inv_sqrt_mass.cwiseProduct(psi.col(j));
+    const Eigen::VectorXd s_psi = inv_sqrt_mass.cwiseProduct(stiffness * phi);
+    quotient[j] = psi.col(j).dot(s_psi) / psi.col(j).squaredNorm();
+    const double residual = (s_psi - quotient[j] * psi.col(j)).norm() / psi.col(j).norm();
+    if(!(residual <= 1e-6 * (std::max)(std::abs(quotient[j]), scale)))
+      s.solved = false;
+  }
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(nu.size()));
+  for(std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<Eigen::Index>(i);
+  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return quotient[a] < quotient[b]; });
+  s.values.resize(nu.size());
+  s.vectors.resize(n, nu.size());
+  for(Eigen::Index i = 0; i < nu.size(); ++i)
+  {
+    const Eigen::Index j = order[static_cast<std::size_t>(i)];
+    s.values[i] = quotient[j];
+    s.vectors.col(i) = psi.col(j);
+  }
+}
+
+/// The smallest eigenpairs of a large component, by shift-invert Lanczos (Spectra): by
+/// spectrum slicing when many are wanted, else (or if a slicing check fails) by one solve.
 class Sparse_component_solver
 {
 public:
@@ -173,6 +530,15 @@ public:
   /// the `k` smallest eigenpairs (requires 2 k + 1 <= size()).
   Component_eigenpairs solve(Eigen::Index k)
   {
+    Component_eigenpairs e;
+    if(solve_sliced(k, e))
+      return e;
+    return solve_single_window(k);
+  }
+
+  /// the `k` smallest eigenpairs by one shift-invert solve below the spectrum.
+  Component_eigenpairs solve_single_window(Eigen::Index k)
+  {
     typedef Spectra::SymGEigsShiftSolver<Shift_invert_ldlt, Diagonal_mass_product,
                                          Spectra::GEigsMode::ShiftInvert> Solver;
     const Eigen::Index n = size();
@@ -184,7 +550,7 @@ public:
     {
       Solver solver(m_op, m_bop, k, ncv, m_sigma);
       solver.init();
-      nconv = solver.compute(Spectra::SortRule::LargestMagn, attempt == 0 ? 1000 : 3000, 1e-10,
+      nconv = solver.compute(Spectra::SortRule::LargestMagn, attempt == 0 ? 1000 : 3000, lanczos_tolerance,
                              Spectra::SortRule::SmallestAlge);
       if(solver.info() == Spectra::CompInfo::Successful)
       {
@@ -203,15 +569,280 @@ public:
                               + " eigenpairs converged");
   }
 
+  /// The `k` smallest eigenpairs by spectrum slicing; false if slicing does not apply or a
+  /// check fails. The shifts are placed by Weyl's law and the inertia counts, unless given
+  /// (increasing, positive; for tests). Windows j = 0..w-1 have shifts s_0 < ... < s_{w-1} inside the
+  /// wanted part of the spectrum, each with its own LDL^T, whose inertia gives the exact number
+  /// c_j of eigenvalues below s_j. Window j computes the eigenpairs nearest s_j; between s_{j-1}
+  /// and s_j, a cut t_j is placed in a clear gap of the values both windows found, window j-1
+  /// supplies the pairs below t_j and window j those above, and their number must be
+  /// c_j - c_{j-1}. A last factorization, at a cut t above the k-th value, must count all the
+  /// pairs kept below t. Pairs of different windows are then distinct eigenpairs, and the count
+  /// proves that none is missing (Lanczos may miss a copy of a multiple eigenvalue).
+  bool solve_sliced(Eigen::Index k, Component_eigenpairs& e, const std::vector<double>& given_shifts = std::vector<double>())
+  {
+    const Eigen::Index n = size();
+    const double margin = 0.2;
+    Eigen::Index w = given_shifts.empty() ? (k + slice_size / 2) / slice_size : static_cast<Eigen::Index>(given_shifts.size());
+    if(w < 2 || (given_shifts.empty() && n < 20 * k) || 2 * k + 1 > n)
+      return false;
+    for(std::size_t j = 0; j < given_shifts.size(); ++j)
+      if(!(given_shifts[j] > (j == 0 ? 0. : given_shifts[j - 1])))
+        return false;
+    prepare_fill_reducing_order();
+
+    const double weyl = 4. * 3.14159265358979323846 / m_mass.sum(); // lambda_i ~ 4 pi i / A
+    const double window = double(k) / double(w);
+    std::vector<double> shifts = given_shifts;
+    // 1.0123: keeps the first guesses off round values, which symmetric meshes may have
+    if(shifts.empty())
+      for(Eigen::Index j = 0; j < w; ++j)
+        shifts.push_back(1.0123 * weyl * (double(j) + 0.5) * window);
+    std::vector<Spectrum_slice> slices;
+    for(int placement = 0; ; ++placement)
+    {
+      slices = std::vector<Spectrum_slice>(shifts.size());
+      std::atomic<bool> factored(true);
+      run_in_parallel(slices.size(), [&](std::size_t j) {
+        slices[j].factor.reset(new Shifted_ldlt);
+        if(!slices[j].factor->factor(m_p_stiffness, m_p_mass, m_inv_sqrt_mass, shifts[j]))
+          factored = false;
+      });
+      if(!factored)
+        return false;
+      // the counting function N(s) at the shifts tells how good the Weyl guess was; if a window
+      // is off by more than a third, place the shifts again by interpolating N (once)
+      std::vector<std::pair<double, double> > counting(1, std::make_pair(0., 1.)); // (s, N(s)), N(0+) = 1
+      bool balanced = true;
+      for(std::size_t j = 0; j < slices.size(); ++j)
+      {
+        const double c = double(slices[j].factor->below());
+        counting.emplace_back(shifts[j], c);
+        balanced = balanced && std::abs(c - (double(j) + 0.5) * window) < window / 3.;
+      }
+      if(balanced || placement == 1 || !given_shifts.empty())
+        break;
+      const double slope = counting.back().second > 1. ? (counting.back().second - 1.) / counting.back().first
+                                                       : 1. / weyl;
+      for(std::size_t j = 0; j < shifts.size(); ++j)
+      {
+        const double target = (double(j) + 0.5) * window;
+        std::size_t i = 1;
+        while(i < counting.size() && counting[i].second < target) ++i;
+        if(i == counting.size())
+          shifts[j] = counting.back().first + (target - counting.back().second) / slope;
+        else
+        {
+          const std::pair<double, double>& a = counting[i - 1];
+          const std::pair<double, double>& b = counting[i];
+          shifts[j] = b.second > a.second ? a.first + (b.first - a.first) * (target - a.second) / (b.second - a.second)
+                                          : 0.5 * (a.first + b.first);
+        }
+      }
+      for(std::size_t j = 1; j < shifts.size(); ++j)
+        if(!(shifts[j] > shifts[j - 1]) || !(shifts[0] > 0.))
+          return false; // give up slicing
+    }
+    // windows whose shift is at or above the k-th eigenvalue are not needed
+    while(!slices.empty() && slices.back().factor->below() >= k)
+      slices.pop_back();
+    w = static_cast<Eigen::Index>(slices.size());
+    if(w < 2)
+      return false;
+    const std::size_t last = slices.size() - 1;
+
+    // how many pairs each window asks for: half of the count to each neighbour's shift
+    auto below = [&](std::size_t j) { return slices[j].factor->below(); };
+    for(std::size_t j = 0; j < slices.size(); ++j)
+    {
+      const Eigen::Index down = (j == 0) ? below(0) : (below(j) - below(j - 1) + 1) / 2;
+      const Eigen::Index up = (j == last) ? k - below(j) + 3 : (below(j + 1) - below(j) + 1) / 2;
+      slices[j].nev = down + up + 2 + static_cast<Eigen::Index>(margin * double(down + up));
+    }
+
+    std::unique_ptr<Shifted_ldlt> top; // the check above the k-th value
+    std::vector<double> cut(slices.size() + 1);
+    cut[0] = -std::numeric_limits<double>::infinity();
+    for(int pass = 0; pass < 2; ++pass)
+    {
+      // the last window first, as the top check follows it
+      run_in_parallel(slices.size(), [&](std::size_t i) {
+        const std::size_t j = (i == 0) ? last : i - 1;
+        if(slices[j].solved) return;
+        solve_slice(slices[j], m_p_stiffness, m_sqrt_mass, weyl, static_cast<unsigned int>(1 + j + 1000 * pass));
+        if(j == last && slices[j].solved) factor_top_check(slices[j], k, top, cut.back());
+      });
+      std::vector<bool> retry(slices.size(), false), moved(slices.size(), false);
+      for(std::size_t j = 0; j < slices.size(); ++j)
+        if(!slices[j].solved || !clear_of_shift(slices[j])) retry[j] = moved[j] = true;
+      for(std::size_t j = 0; j < slices.size(); ++j)
+        if(!retry[j] && (j == 0 || !retry[j - 1]))
+        {
+          bool ok = true;
+          if(j == 0)
+            ok = (slices[0].count(-std::numeric_limits<double>::infinity(), slices[0].factor->shift()) == below(0));
+          else
+            ok = place_cut(slices[j - 1], slices[j], cut[j]);
+          if(!ok) retry[j] = true, retry[j == 0 ? 0 : j - 1] = true;
+        }
+      if(!top || top->below() != below(last) + slices[last].count(slices[last].factor->shift(), cut.back())
+         || !(top->radius() < distance_to_values(slices[last], cut.back())))
+        retry[last] = true;
+      if(std::find(retry.begin(), retry.end(), true) == retry.end())
+        break;
+      if(pass == 1)
+        return false;
+      // a wider window; one that did not converge or has an eigenvalue too near its shift (for
+      // which the inertia is not sure) gets its shift moved by a thousandth of a window
+      std::atomic<bool> factored(true);
+      run_in_parallel(slices.size(), [&](std::size_t j) {
+        if(!retry[j]) return;
+        slices[j].solved = false;
+        slices[j].nev += slices[j].nev / 2 + 2;
+        if(moved[j] && !slices[j].factor->factor(m_p_stiffness, m_p_mass, m_inv_sqrt_mass,
+                                                slices[j].factor->shift() + 1e-3 * weyl * window))
+          factored = false;
+      });
+      if(!factored)
+        return false;
+    }
+
+    // the pairs of window j in [cut_j, cut_{j+1}), sorted; the first k of them
+    Eigen::Index total = 0;
+    for(std::size_t j = 0; j < slices.size(); ++j)
+      total += slices[j].count(cut[j], cut[j + 1]);
+    if(total < k)
+      return false;
+    e.values.resize(k);
+    e.vectors.resize(n, k);
+    Eigen::Index col = 0;
+    for(std::size_t j = 0; j < slices.size() && col < k; ++j)
+      for(Eigen::Index i = 0; i < slices[j].values.size() && col < k; ++i)
+      {
+        const double x = slices[j].values[i];
+        if(!(cut[j] <= x && x < cut[j + 1])) continue;
+        e.values[col] = x;
+        const auto psi = slices[j].vectors.col(i);
+        for(Eigen::Index r = 0; r < n; ++r) // phi = M^{-1/2} psi, back to the component's order
+          e.vectors(r, col) = m_inv_sqrt_mass[m_order[r]] * psi[m_order[r]];
+        ++col;
+      }
+    e.complete = false;
+    set_constant_mode(e, m_mass);
+    return true;
+  }
+
   const Eigen::SparseMatrix<double>& stiffness() const { return m_stiffness; }
   const Eigen::VectorXd& mass() const { return m_mass; }
 
 private:
+  /// L and M permuted by an approximate minimum degree ordering, computed once: every shift
+  /// has the same sparsity pattern.
+  void prepare_fill_reducing_order()
+  {
+    if(m_order.size() == static_cast<std::size_t>(size()))
+      return;
+    Eigen::AMDOrdering<int> amd;
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
+    amd(m_stiffness, inverse);
+    const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> p = inverse.inverse();
+    m_p_stiffness = m_stiffness.twistedBy(p);
+    m_p_stiffness.makeCompressed();
+    m_order.resize(static_cast<std::size_t>(size()));
+    m_p_mass.resize(size());
+    for(Eigen::Index i = 0; i < size(); ++i) // row i of L is row p(i) of P L P^T
+    {
+      m_order[static_cast<std::size_t>(i)] = p.indices()[i];
+      m_p_mass[p.indices()[i]] = m_mass[i];
+    }
+    m_sqrt_mass = m_p_mass.cwiseSqrt();
+    m_inv_sqrt_mass = m_sqrt_mass.cwiseInverse();
+  }
+
+  /// distance from x to the nearest value of s
+  static double distance_to_values(const Spectrum_slice& s, double x)
+  {
+    double d = std::numeric_limits<double>::infinity();
+    for(Eigen::Index i = 0; i < s.values.size(); ++i) d = (std::min)(d, std::abs(s.values[i] - x));
+    return d;
+  }
+
+  /// the inertia at the shift is exact: no value near it (a value within radius() would make
+  /// the count unreliable; the nearest eigenvalue is the first a shift-invert solve finds)
+  static bool clear_of_shift(const Spectrum_slice& s)
+  {
+    return s.factor->radius() < distance_to_values(s, s.factor->shift());
+  }
+
+  /// A gap is clear if it is wider than this, relative to the values: far above the
+  /// eigenvalues' uncertainty (about lanczos_tolerance), far below the gaps of a spectrum.
+  static constexpr double clear_gap = 1e-6;
+
+  /// Places the cut between windows a (shift below) and b (shift above) in the widest gap of
+  /// their values inside both reaches; checks the count of the pairs kept there.
+  static bool place_cut(const Spectrum_slice& a, const Spectrum_slice& b, double& cut)
+  {
+    const double sa = a.factor->shift(), sb = b.factor->shift();
+    const Eigen::Index expected = b.factor->below() - a.factor->below();
+    const double lo = (std::max)(sa, sb - b.reach()), hi = (std::min)(sb, sa + a.reach());
+    if(!(lo <= hi))
+    {
+      if(expected != 0 || a.count(sa, sb) != 0 || b.count(sa, sb) != 0) return false;
+      cut = 0.5 * (sa + sb);
+      return true;
+    }
+    std::vector<double> points(1, lo);
+    for(const Spectrum_slice* s : {&a, &b})
+      for(Eigen::Index i = 0; i < s->values.size(); ++i)
+        if(lo < s->values[i] && s->values[i] < hi) points.push_back(s->values[i]);
+    points.push_back(hi);
+    std::sort(points.begin(), points.end());
+    std::size_t widest = 0;
+    for(std::size_t i = 1; i + 1 < points.size(); ++i)
+      if(points[i + 1] - points[i] > points[widest + 1] - points[widest]) widest = i;
+    const double gap = points[widest + 1] - points[widest];
+    cut = 0.5 * (points[widest] + points[widest + 1]);
+    if(!(gap > clear_gap * (std::max)(std::abs(cut), std::abs(sb))))
+      return false;
+    return a.count(sa, cut) + b.count(cut, sb) == expected;
+  }
+
+  /// After the last window: a cut in a clear gap above the k-th value (counting c below its
+  /// shift), and the LDL^T there that must count them all.
+  void factor_top_check(const Spectrum_slice& s, Eigen::Index k, std::unique_ptr<Shifted_ldlt>& top, double& cut)
+  {
+    top.reset();
+    const double shift = s.factor->shift();
+    std::vector<double> up;
+    for(Eigen::Index i = 0; i < s.values.size(); ++i)
+      if(s.values[i] > shift) up.push_back(s.values[i]);
+    const std::size_t needed = static_cast<std::size_t>(k - s.factor->below()); // >= 1
+    if(up.size() < needed + 1)
+      return;
+    // the first clear gap after the k-th value (at most 4 further), else the widest there
+    std::size_t best = needed - 1;
+    for(std::size_t i = needed - 1; i + 1 < up.size() && i < needed + 3; ++i)
+    {
+      if(up[i + 1] - up[i] > 1e-3 * up[i + 1]) { best = i; break; }
+      if(up[i + 1] - up[i] > up[best + 1] - up[best]) best = i;
+    }
+    if(!(up[best + 1] - up[best] > clear_gap * up[best + 1]))
+      return;
+    cut = 0.5 * (up[best] + up[best + 1]);
+    top.reset(new Shifted_ldlt);
+    if(!top->factor(m_p_stiffness, m_p_mass, m_inv_sqrt_mass, cut))
+      top.reset();
+  }
+
   Eigen::SparseMatrix<double> m_stiffness;
   Eigen::VectorXd m_mass;
   Shift_invert_ldlt m_op;
   Diagonal_mass_product m_bop;
   double m_sigma;
+  // spectrum slicing, in the fill-reducing order
+  std::vector<int> m_order;               // row r of the component is row m_order[r]
+  Eigen::SparseMatrix<double> m_p_stiffness;
+  Eigen::VectorXd m_p_mass, m_sqrt_mass, m_inv_sqrt_mass;
 };
 
 /// The N smallest eigenpairs of the whole (block diagonal) operator.
