@@ -13,8 +13,11 @@
 // input loading included) belongs to that point alone; scripts/run_evaluation.sh runs it once
 // per point. --sequence reads a shared sequence (its first F frames with --frames); --sample
 // builds the shipped sample creature of 10*4^LEVEL + 2 vertices over F frames (default 120).
-// Decode throughput = V F / the time of Mesh_sequence_decoder::decode() after the side
-// information was decoded; meshopt_* columns = meshoptimizer's delta coder at 12 bits per axis
+// Decode throughput = V F / the time of decoding every frame into one reused buffer
+// (Mesh_sequence_decoder::decode_frames(f, f + 1, buffer), what a player does; best of 3 fresh
+// decoders, their frame-independent data decoded before the timing); decode_all_seconds, the
+// last column, is Mesh_sequence_decoder::decode() into a new Mesh_sequence (which adds the first
+// touch of 24 V F bytes of fresh memory); meshopt_* columns = meshoptimizer's delta coder at 12 bits per axis
 // on the same frames (its vertex decoder alone, then its whole decode with dequantization),
 // empty when meshoptimizer is not available (MSC_HAVE_MESHOPTIMIZER undefined).
 
@@ -29,7 +32,9 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -79,7 +84,7 @@ void print_header()
   std::printf("case,V,F,target_bpvf,bpvf,kg,encode_seconds");
   for(const char* s : stages) std::printf(",%s", s);
   std::printf(",decode_seconds,decode_mvf_per_s,meshopt_bpvf,meshopt_vertex_decode_seconds,meshopt_mvf_per_s,"
-              "meshopt_full_decode_seconds,meshopt_full_mvf_per_s,peak_mib\n");
+              "meshopt_full_decode_seconds,meshopt_full_mvf_per_s,peak_mib,decode_all_seconds\n");
 }
 
 } // namespace
@@ -140,12 +145,21 @@ int main(int argc, char** argv)
     const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(seq, os);
     const std::string bytes = os.str();
 
+    double decode_seconds = 1e300;
+    std::vector<double> buffer(3 * V);
+    for(int run = 0; run < 3; ++run) {
+      CGAL::Mesh_sequence_decoder streaming(std::vector<std::uint8_t>(bytes.begin(), bytes.end()));
+      streaming.decode_frames(0, 1); // frame-independent data, outside the timing
+      const auto t = std::chrono::steady_clock::now();
+      for(std::size_t f = 0; f < F; ++f) streaming.decode_frames(f, f + 1, buffer.data());
+      decode_seconds = std::min(decode_seconds, seconds_since(t));
+    }
     std::istringstream is(bytes);
     CGAL::Mesh_sequence_decoder decoder(is);
     decoder.decode_frames(0, 1); // side information decoded once, outside the timing
     const auto t0 = std::chrono::steady_clock::now();
     const MSC::Mesh_sequence decoded = decoder.decode();
-    const double decode_seconds = seconds_since(t0);
+    const double decode_all_seconds = seconds_since(t0);
     const double kg = MSC::kg_error(seq, decoded);
 
     std::printf("%s,%zu,%zu,%g,%.6g,%.6g,%.6g", label.c_str(), V, F, bpvf, s.bpvf, kg, s.total_seconds);
@@ -167,7 +181,7 @@ int main(int argc, char** argv)
 #else
     std::printf(",,,,,");
 #endif
-    std::printf(",%.1f\n", peak_memory_mib());
+    std::printf(",%.1f,%.6g\n", peak_memory_mib(), decode_all_seconds);
   } catch(const std::exception& e) {
     std::cerr << "benchmark_scaling: " << e.what() << std::endl;
     return 1;

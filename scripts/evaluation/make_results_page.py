@@ -185,8 +185,9 @@ def page(args, rd_rows, methods, bd, seg, rmse, v_rows, f_rows):
     if shared:
         dec = [r["decode_mvf_per_s"] for r in shared]
         mov = [r["meshopt_mvf_per_s"] for r in shared]
-        items.append("our decoder reconstructs %s to %s million vertex-frames per second on one core, about"
-                     " %s times slower than meshoptimizer's vertex decoder on the same frames;" % (
+        items.append("our decoder reconstructs %s to %s million vertex-frames per second on one core (every"
+                     " frame into one reused buffer), about %s times slower than meshoptimizer's vertex decoder"
+                     " on the same frames;" % (
                          fmt(min(dec), 2), fmt(max(dec), 2), fmt(sorted(m / d for m, d in zip(mov, dec))[len(dec) // 2], 2)))
         enc = [(r["case"], r["encode_seconds"], r["V"], r["F"]) for r in shared]
         items.append("encoding at 6 bpvf takes " + ", ".join("%s s for %s" % (fmt(e, 2), c) for c, e, V, F in enc) +
@@ -326,8 +327,11 @@ def page(args, rd_rows, methods, bd, seg, rmse, v_rows, f_rows):
     w("120 frames) at several subdivision levels and the five shared sequences, at 6 bpvf, \\f$K = 30\\f$;")
     w("then the first F frames of Dance. meshoptimizer's decoder runs on the same frames in the same")
     w("process (12 bits per axis, frame deltas): `meshopt vertex` times `meshopt_decodeVertexBuffer` alone,")
-    w("`meshopt full` adds the index buffer and the dequantization into a `Mesh_sequence`, which is the")
-    w("work our `decode()` does.")
+    w("`meshopt full` adds the index buffer and the dequantization into a `Mesh_sequence`. Our decode")
+    w("throughput decodes every frame into one reused buffer (`decode_frames(f, f + 1, buffer)`, best of")
+    w("3); `decode()` into a new `Mesh_sequence` adds the first touch of 24 bytes of fresh memory per")
+    w("vertex-frame (the CSV's `decode_all_seconds`), which on a virtual machine can cost as much as the")
+    w("decoding itself.")
     w("")
     w("\\image html results_encode_stages.png \"Encode time per stage against V (6 bpvf, K = 30)\"")
     w("\\image html results_decode_throughput.png \"Decode throughput against V: ours and meshoptimizer\"")

@@ -22,7 +22,7 @@ plot "scaling_V.dat" using (sample(1)):(sample(3)) with linespoints lw 3 pt 7 ti
 set output sprintf("%s/results_decode_throughput.png", figdir)
 set title "Decode throughput, same frames, same run"
 set ylabel "million vertex-frames per second"
-plot "scaling_V.dat" using 1:12 with linespoints lw 2 pt 7 title "ours, decode()", \
+plot "scaling_V.dat" using 1:12 with linespoints lw 2 pt 7 title "ours, frame by frame into one buffer", \
      "" using 1:13 with linespoints lw 2 pt 5 title "meshoptimizer vertex decoder", \
      "" using 1:14 with linespoints lw 2 pt 9 title "meshoptimizer full decode"
 
