@@ -149,6 +149,20 @@ std::string encode_lossless(const MSC::Mesh_sequence& seq, const std::vector<std
   return os.str();
 }
 
+// Reads the shared sequence `name` (frame-0 OBJ and PC2 parts) under `dir`; false if absent.
+bool read_shared_sequence(const std::filesystem::path& dir, const std::string& name, MSC::Mesh_sequence& seq,
+                          Surface_mesh& sm)
+{
+  const std::string obj = (dir / name / (name + "_frame0000.obj")).string();
+  if(!std::filesystem::exists(obj)) return false;
+  std::vector<std::string> pc2;
+  if(name == "dance") pc2 = {(dir / "dance/dance_part1.pc2").string(), (dir / "dance/dance_part2.pc2").string()};
+  else pc2 = {(dir / name / (name + ".pc2")).string()};
+  seq = MSC::IO::read_mesh_sequence(obj, pc2);
+  MSC::IO::read_reference_mesh(obj, sm);
+  return true;
+}
+
 } // namespace
 
 MSC_TEST_CASE("round trip on the sample: sizes, rate, and the encoder's error figure is the decoder's")
@@ -668,14 +682,9 @@ MSC_TEST_CASE("data/rate control and round trips on the shared sequences, 2 to 1
 {
   const std::filesystem::path dir = msc_test::require_data_dir();
   for(const std::string name : {"cow", "dance", "chicken_crossing", "horse_gallop", "samba"}) {
-    const std::string obj = (dir / name / (name + "_frame0000.obj")).string();
-    if(!std::filesystem::exists(obj)) continue;
-    std::vector<std::string> pc2;
-    if(name == "dance") pc2 = {(dir / "dance/dance_part1.pc2").string(), (dir / "dance/dance_part2.pc2").string()};
-    else pc2 = {(dir / name / (name + ".pc2")).string()};
-    const MSC::Mesh_sequence seq = MSC::IO::read_mesh_sequence(obj, pc2);
+    MSC::Mesh_sequence seq;
     Surface_mesh sm;
-    MSC::IO::read_reference_mesh(obj, sm);
+    if(!read_shared_sequence(dir, name, seq, sm)) continue;
     std::vector<std::size_t> clusters; // from the first (segmenting) encode
     double previous_kg = std::numeric_limits<double>::infinity();
     for(double target : {2.0, 4.0, 6.0, 8.0, 10.0, 12.0}) {
@@ -712,14 +721,9 @@ MSC_TEST_CASE("data/lossless round trips of the shared sequences are bit-exact a
                                                          {"samba", 9211000}};
   for(const auto& entry : xz_bytes) {
     const std::string name = entry.first;
-    const std::string obj = (dir / name / (name + "_frame0000.obj")).string();
-    if(!std::filesystem::exists(obj)) continue;
-    std::vector<std::string> pc2;
-    if(name == "dance") pc2 = {(dir / "dance/dance_part1.pc2").string(), (dir / "dance/dance_part2.pc2").string()};
-    else pc2 = {(dir / name / (name + ".pc2")).string()};
-    const MSC::Mesh_sequence seq = MSC::IO::read_mesh_sequence(obj, pc2);
+    MSC::Mesh_sequence seq;
     Surface_mesh sm;
-    MSC::IO::read_reference_mesh(obj, sm);
+    if(!read_shared_sequence(dir, name, seq, sm)) continue;
     // A cheap caller-given segmentation (octants) keeps the test short; the size table of
     // the user manual uses the default segmentation.
     std::vector<std::size_t> clusters(seq.number_of_vertices());

@@ -149,19 +149,13 @@ struct Motion_model
     t_chunk[c].assign(n, 0.0);
   }
 
+  /// Offset of frame `i`'s K x 12 values in its chunk.
+  std::size_t offset_in_chunk(std::size_t i) const { return (i - chunk_begin(transform_chunk_of(i))) * K * 12; }
   /// The K x 12 quantized entries of frame `i` (its chunk allocated).
-  std::int32_t* q_frame(std::size_t i)
-  {
-    const std::size_t c = transform_chunk_of(i);
-    return q_chunk[c].data() + (i - chunk_begin(c)) * K * 12;
-  }
-  const std::int32_t* q_frame(std::size_t i) const { return const_cast<Motion_model*>(this)->q_frame(i); }
+  std::int32_t* q_frame(std::size_t i) { return q_chunk[transform_chunk_of(i)].data() + offset_in_chunk(i); }
+  const std::int32_t* q_frame(std::size_t i) const { return q_chunk[transform_chunk_of(i)].data() + offset_in_chunk(i); }
   /// The K 3x4 matrices of frame `i` (its chunk decoded).
-  const double* frame_transforms(std::size_t i) const
-  {
-    const std::size_t c = transform_chunk_of(i);
-    return t_chunk[c].data() + (i - chunk_begin(c)) * K * 12;
-  }
+  const double* frame_transforms(std::size_t i) const { return t_chunk[transform_chunk_of(i)].data() + offset_in_chunk(i); }
   const double* transform(std::size_t frame, std::size_t k) const { return frame_transforms(frame) + k * 12; }
 
   /// Fills the matrices of frame `i` from its quantized entries (the decoder's dequantization).
@@ -170,7 +164,7 @@ struct Motion_model
   {
     const double e = position_step();
     const std::int32_t* qi = q_frame(i);
-    double* Ai = const_cast<double*>(frame_transforms(i));
+    double* Ai = t_chunk[transform_chunk_of(i)].data() + offset_in_chunk(i);
     for(std::size_t k = 0; k < K; ++k) {
       const std::int32_t* q = qi + k * 12;
       double* A = Ai + k * 12;
@@ -330,26 +324,30 @@ inline void fit_transforms(Motion_model& m, const double* frame0, const double* 
   }
 }
 
-// The prediction of entry j of cluster k in frame i from the previous frames of its chunk.
-inline std::int64_t predicted_transform_entry(const Motion_model& m, unsigned order, std::size_t i, std::size_t k, int j)
+// The predictions of the K x 12 entries of frame i (of the chunk starting at frame `first`)
+// from the previous frames of the chunk, into `pred`.
+inline void predict_transform_frame(const Motion_model& m, unsigned order, std::size_t first, std::size_t i,
+                                    std::vector<std::int64_t>& pred)
 {
-  const std::size_t first = m.chunk_begin(m.transform_chunk_of(i));
-  const std::int64_t a = i - 1 >= first ? m.q_frame(i - 1)[k * 12 + j] : 0;
-  const std::int64_t b = i >= first + 2 ? m.q_frame(i - 2)[k * 12 + j] : a;
-  return order == 2 ? 2 * a - b : a;
+  const std::size_t n = m.K * 12;
+  pred.assign(n, 0);
+  if(i == first) return; // the identity
+  const std::int32_t* a = m.q_frame(i - 1);
+  const std::int32_t* b = i >= first + 2 ? m.q_frame(i - 2) : a;
+  for(std::size_t j = 0; j < n; ++j) pred[j] = order == 2 ? 2 * std::int64_t(a[j]) - b[j] : a[j];
 }
 
 inline std::vector<std::uint8_t> encode_transform_chunk(const Motion_model& m, unsigned order, std::size_t c)
 {
   Range_encoder enc(m.transform_chunk_frames * m.K * 12);
   Adaptive_integer_model models[12];
-  for(std::size_t i = m.chunk_begin(c); i < m.chunk_end(c); ++i)
-    for(std::size_t k = 0; k < m.K; ++k)
-      for(int j = 0; j < 12; ++j) {
-        // |q| <= 2^28, so |delta| <= 2^30
-        const std::int64_t delta = std::int64_t(m.q_frame(i)[k * 12 + j]) - predicted_transform_entry(m, order, i, k, j);
-        enc.encode_signed(models[j], static_cast<std::int32_t>(delta));
-      }
+  std::vector<std::int64_t> pred;
+  for(std::size_t i = m.chunk_begin(c); i < m.chunk_end(c); ++i) {
+    predict_transform_frame(m, order, m.chunk_begin(c), i, pred);
+    const std::int32_t* q = m.q_frame(i);
+    for(std::size_t e = 0; e < m.K * 12; ++e) // |q| <= 2^28, so |delta| <= 2^30
+      enc.encode_signed(models[e % 12], static_cast<std::int32_t>(q[e] - pred[e]));
+  }
   return enc.finish();
 }
 
@@ -407,17 +405,18 @@ inline void decode_transform_chunk(Motion_model& m, std::size_t i)
   try {
     Range_decoder dec(m.transform_index.data[c - 1], m.transform_index.size[c - 1]);
     Adaptive_integer_model models[12];
+    std::vector<std::int64_t> pred;
     for(std::size_t f = m.chunk_begin(c); f < m.chunk_end(c); ++f) {
+      predict_transform_frame(m, m.transform_order, m.chunk_begin(c), f, pred);
       std::int32_t* q = m.q_frame(f);
-      for(std::size_t k = 0; k < m.K; ++k)
-        for(int j = 0; j < 12; ++j) {
-          const std::int64_t v = predicted_transform_entry(m, m.transform_order, f, k, j) + dec.decode_signed(models[j]);
-          if(v < -max_transform_entry || v > max_transform_entry) {
-            dec.check("compressed mesh sequence: section transforms");
-            throw Corrupted_stream_error("compressed mesh sequence: section transforms: transform entry out of range");
-          }
-          q[k * 12 + j] = static_cast<std::int32_t>(v);
+      for(std::size_t e = 0; e < m.K * 12; ++e) {
+        const std::int64_t v = pred[e] + dec.decode_signed(models[e % 12]);
+        if(v < -max_transform_entry || v > max_transform_entry) {
+          dec.check("compressed mesh sequence: section transforms");
+          throw Corrupted_stream_error("compressed mesh sequence: section transforms: transform entry out of range");
         }
+        q[e] = static_cast<std::int32_t>(v);
+      }
       m.dequantize_transforms(f);
       if(dec.failed()) dec.check("compressed mesh sequence: section transforms"); // past the end: stop at once
     }
