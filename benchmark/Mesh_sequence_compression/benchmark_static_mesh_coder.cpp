@@ -11,8 +11,8 @@
 // face order; the row "cubic, unordered faces" is the comparable setting (our vertex order
 // is still kept and reported separately).
 
-#include <CGAL/Mesh_sequence_compression/internal/Range_coder.h>
-#include <CGAL/Mesh_sequence_compression/internal/Static_mesh_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/entropy_coding/Range_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/reference_frame/Static_mesh_coder.h>
 
 #include <algorithm>
 #include <chrono>

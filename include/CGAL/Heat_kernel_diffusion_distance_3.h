@@ -9,9 +9,9 @@
 
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
 #include <CGAL/Mesh_sequence_compression/parameters.h>
-#include <CGAL/Mesh_sequence_compression/internal/laplace_beltrami.h>
-#include <CGAL/Mesh_sequence_compression/internal/laplace_beltrami_spectrum.h>
-#include <CGAL/Mesh_sequence_compression/internal/vertex_components.h>
+#include <CGAL/Mesh_sequence_compression/internal/spectral/laplace_beltrami.h>
+#include <CGAL/Mesh_sequence_compression/internal/spectral/laplace_beltrami_spectrum.h>
+#include <CGAL/Mesh_sequence_compression/internal/mesh/vertex_components.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Kernel_traits.h>

@@ -8,14 +8,14 @@
 
 #include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
-#include <CGAL/Mesh_sequence_compression/internal/bitstream_format.h>
-#include <CGAL/Mesh_sequence_compression/internal/key_vector_coder.h>
-#include <CGAL/Mesh_sequence_compression/internal/lossless_residual_coder.h>
-#include <CGAL/Mesh_sequence_compression/internal/motion_model.h>
-#include <CGAL/Mesh_sequence_compression/internal/reference_frame_coding.h>
-#include <CGAL/Mesh_sequence_compression/internal/residual_coder.h>
-#include <CGAL/Mesh_sequence_compression/internal/sequence_encoder.h>
-#include <CGAL/Mesh_sequence_compression/internal/vertex_adjacency.h>
+#include <CGAL/Mesh_sequence_compression/internal/stream_format/stream_header.h>
+#include <CGAL/Mesh_sequence_compression/internal/motion_model/key_vector_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/residual_coding/lossless_residual_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/motion_model/motion_model.h>
+#include <CGAL/Mesh_sequence_compression/internal/reference_frame/reference_frame_coding.h>
+#include <CGAL/Mesh_sequence_compression/internal/residual_coding/quantization.h>
+#include <CGAL/Mesh_sequence_compression/internal/residual_coding/residual_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/mesh/vertex_adjacency.h>
 #include <CGAL/Mesh_sequence_compression/parameters.h>
 
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>

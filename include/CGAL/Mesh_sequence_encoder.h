@@ -8,7 +8,7 @@
 
 #include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
-#include <CGAL/Mesh_sequence_compression/internal/sequence_encoder.h>
+#include <CGAL/Mesh_sequence_compression/internal/encoder/sequence_encoder.h>
 #include <CGAL/Mesh_sequence_compression/parameters.h>
 #include <CGAL/Reeb_graph_segmentation.h>
 

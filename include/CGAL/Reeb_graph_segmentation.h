@@ -13,13 +13,13 @@
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
 #include <CGAL/Mesh_sequence_compression/metrics.h>
 #include <CGAL/Mesh_sequence_compression/parameters.h>
-#include <CGAL/Mesh_sequence_compression/internal/boundary_refinement.h>
-#include <CGAL/Mesh_sequence_compression/internal/cluster_count_adjustment.h>
-#include <CGAL/Mesh_sequence_compression/internal/motion_refinement.h>
-#include <CGAL/Mesh_sequence_compression/internal/principal_curvatures.h>
-#include <CGAL/Mesh_sequence_compression/internal/reeb_graph_construction.h>
-#include <CGAL/Mesh_sequence_compression/internal/segmentation_feature_points.h>
-#include <CGAL/Mesh_sequence_compression/internal/segmentation_mesh.h>
+#include <CGAL/Mesh_sequence_compression/internal/segmentation/boundary_refinement.h>
+#include <CGAL/Mesh_sequence_compression/internal/segmentation/cluster_count_adjustment.h>
+#include <CGAL/Mesh_sequence_compression/internal/segmentation/motion_refinement.h>
+#include <CGAL/Mesh_sequence_compression/internal/segmentation/principal_curvatures.h>
+#include <CGAL/Mesh_sequence_compression/internal/segmentation/reeb_graph_construction.h>
+#include <CGAL/Mesh_sequence_compression/internal/segmentation/feature_points.h>
+#include <CGAL/Mesh_sequence_compression/internal/mesh/segmentation_mesh.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>

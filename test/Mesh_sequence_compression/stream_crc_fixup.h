@@ -10,7 +10,7 @@
 #ifndef MSC_TEST_STREAM_CRC_FIXUP_H
 #define MSC_TEST_STREAM_CRC_FIXUP_H
 
-#include <CGAL/Mesh_sequence_compression/internal/byte_io.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
 
 #include <cstddef>
 #include <cstdint>

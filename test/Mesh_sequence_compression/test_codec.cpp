@@ -13,7 +13,7 @@
 #include <CGAL/Mesh_sequence_decoder.h>
 #include <CGAL/Mesh_sequence_encoder.h>
 #include <CGAL/Mesh_sequence_compression/IO/mesh_sequence_io.h>
-#include <CGAL/Mesh_sequence_compression/internal/byte_io.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
 #include <CGAL/Mesh_sequence_compression/metrics.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

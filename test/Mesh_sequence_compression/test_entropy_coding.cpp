@@ -6,11 +6,11 @@
 
 #include "test_support.h"
 
-#include <CGAL/Mesh_sequence_compression/internal/Range_coder.h>
-#include <CGAL/Mesh_sequence_compression/internal/Rans_coder.h>
-#include <CGAL/Mesh_sequence_compression/internal/byte_io.h>
+#include <CGAL/Mesh_sequence_compression/internal/entropy_coding/Range_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/entropy_coding/Rans_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
 #ifndef MSC_RANGE_CODER_ONLY
-#include <CGAL/Mesh_sequence_compression/internal/Static_mesh_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/reference_frame/Static_mesh_coder.h>
 #endif
 
 #include <algorithm>

@@ -7,7 +7,7 @@
 
 #include <CGAL/Mesh_sequence_compression/IO/PC2.h>
 #include <CGAL/Mesh_sequence_compression/IO/mesh_sequence_io.h>
-#include <CGAL/Mesh_sequence_compression/internal/atomic_file.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/atomic_file.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>

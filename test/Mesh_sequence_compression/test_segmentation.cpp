@@ -10,7 +10,7 @@
 
 #include <CGAL/Reeb_graph_segmentation.h>
 #include <CGAL/Mesh_sequence_compression/IO/mesh_sequence_io.h>
-#include <CGAL/Mesh_sequence_compression/internal/principal_curvatures.h>
+#include <CGAL/Mesh_sequence_compression/internal/segmentation/principal_curvatures.h>
 #include <CGAL/Mesh_sequence_compression/metrics.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -15,8 +15,8 @@
 #include "method.h"
 
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
-#include <CGAL/Mesh_sequence_compression/internal/Range_coder.h>
-#include <CGAL/Mesh_sequence_compression/internal/byte_io.h>
+#include <CGAL/Mesh_sequence_compression/internal/entropy_coding/Range_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
 
 #include <cstdint>
 #include <string>

@@ -15,7 +15,7 @@
 
 #include "method.h"
 
-#include <CGAL/Mesh_sequence_compression/internal/Range_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/entropy_coding/Range_coder.h>
 
 #include <algorithm>
 #include <array>

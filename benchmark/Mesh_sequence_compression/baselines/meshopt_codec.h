@@ -15,7 +15,7 @@
 #include "method.h"
 
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
-#include <CGAL/Mesh_sequence_compression/internal/byte_io.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
 
 #ifdef MSC_HAVE_MESHOPTIMIZER
 #include <meshoptimizer.h>

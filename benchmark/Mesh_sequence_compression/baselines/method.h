@@ -8,7 +8,7 @@
 #define CGAL_MESH_SEQUENCE_COMPRESSION_BENCHMARK_BASELINES_METHOD_H
 
 #include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
-#include <CGAL/Mesh_sequence_compression/internal/Static_mesh_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/reference_frame/Static_mesh_coder.h>
 
 #include <chrono>
 #include <cstdint>

@@ -10,7 +10,7 @@
 #include "common.h"
 
 #include <CGAL/Mesh_sequence_encoder.h>
-#include <CGAL/Mesh_sequence_compression/internal/atomic_file.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/atomic_file.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

@@ -4,7 +4,7 @@
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_REEB_GRAPH_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_REEB_GRAPH_H
 
-#include <CGAL/Mesh_sequence_compression/internal/reeb_graph_construction.h>
+#include <CGAL/Mesh_sequence_compression/internal/segmentation/reeb_graph_construction.h>
 
 #include <boost/graph/graph_traits.hpp>
 

@@ -15,7 +15,7 @@
 
 #include <CGAL/Mesh_sequence_decoder.h>
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
-#include <CGAL/Mesh_sequence_compression/internal/byte_io.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
 
 #include "../stream_crc_fixup.h"
 

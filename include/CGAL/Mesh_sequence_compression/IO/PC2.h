@@ -12,7 +12,7 @@
 
 #include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
-#include <CGAL/Mesh_sequence_compression/internal/atomic_file.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/atomic_file.h>
 
 #include <cmath>
 #include <cstddef>

@@ -11,7 +11,7 @@
 #include <CGAL/Mesh_sequence_compression/IO/PC2.h>
 #include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
-#include <CGAL/Mesh_sequence_compression/internal/atomic_file.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/atomic_file.h>
 #include <CGAL/Mesh_sequence_compression/parameters.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
