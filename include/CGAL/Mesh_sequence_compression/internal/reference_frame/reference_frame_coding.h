@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The codec's boundary to the static coder of the reference frame (connectivity and
-// quantized frame-0 geometry, internal/Static_mesh_coder.h). The encoder needs the exact
+// quantized frame-0 geometry, reference_frame/Static_mesh_coder.h). The encoder needs the exact
 // positions the decoder will get, because the whole motion model is fitted against them
 // (closed loop).
 
