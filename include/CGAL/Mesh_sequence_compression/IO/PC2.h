@@ -4,8 +4,8 @@
 // Point Cache 2 (PC2) files, the vertex-animation caches of Maya, 3ds Max and Blender:
 //   char[12] "POINTCACHE2\0"; int32 version = 1; int32 numPoints; float32 startFrame;
 //   float32 sampleRate; int32 numSamples; then numSamples * numPoints * (float32 x, y, z),
-// all little-endian. Bytes are assembled one by one, so the code does not depend on the
-// byte order of the machine (it requires IEEE-754 `float`, checked at compile time).
+// all little-endian, read and written with the package's byte-I/O layer (support/byte_io.h:
+// independent of the machine's byte order, IEEE-754 `float` checked at compile time).
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_IO_PC2_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_IO_PC2_H
@@ -13,7 +13,9 @@
 #include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
 #include <CGAL/Mesh_sequence_compression/internal/support/atomic_file.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -49,50 +51,11 @@ struct PC2_header
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-static_assert(std::numeric_limits<float>::is_iec559 && sizeof(float) == 4,
-              "PC2 I/O needs IEEE-754 single precision float");
-
 constexpr std::size_t PC2_header_size = 32;
-constexpr char PC2_magic[12] = {'P', 'O', 'I', 'N', 'T', 'C', 'A', 'C', 'H', 'E', '2', '\0'};
+constexpr std::uint8_t PC2_magic[12] = {'P', 'O', 'I', 'N', 'T', 'C', 'A', 'C', 'H', 'E', '2', '\0'};
 
-inline std::uint32_t load_u32_le(const unsigned char* b)
-{
-  return std::uint32_t(b[0]) | (std::uint32_t(b[1]) << 8) | (std::uint32_t(b[2]) << 16)
-       | (std::uint32_t(b[3]) << 24);
-}
-inline std::int32_t load_i32_le(const unsigned char* b)
-{
-  const std::uint32_t u = load_u32_le(b);
-  std::int32_t i;
-  std::memcpy(&i, &u, 4);
-  return i;
-}
-inline float load_f32_le(const unsigned char* b)
-{
-  const std::uint32_t u = load_u32_le(b);
-  float f;
-  std::memcpy(&f, &u, 4);
-  return f;
-}
-inline void store_u32_le(std::uint32_t u, unsigned char* b)
-{
-  b[0] = static_cast<unsigned char>(u & 0xFFu);
-  b[1] = static_cast<unsigned char>((u >> 8) & 0xFFu);
-  b[2] = static_cast<unsigned char>((u >> 16) & 0xFFu);
-  b[3] = static_cast<unsigned char>((u >> 24) & 0xFFu);
-}
-inline void store_i32_le(std::int32_t i, unsigned char* b)
-{
-  std::uint32_t u;
-  std::memcpy(&u, &i, 4);
-  store_u32_le(u, b);
-}
-inline void store_f32_le(float f, unsigned char* b)
-{
-  std::uint32_t u;
-  std::memcpy(&u, &f, 4);
-  store_u32_le(u, b);
-}
+typedef Mesh_sequence_compression::internal::Byte_reader Byte_reader;
+typedef Mesh_sequence_compression::internal::Byte_writer Byte_writer;
 
 inline std::string float_to_string(double x)
 {
@@ -124,18 +87,19 @@ inline PC2_header open_PC2(const std::string& filename, std::ifstream& is)
   if(file_size < PC2_header_size)
     throw IO_error(filename + ": too short for a PC2 header (" + std::to_string(file_size)
                    + " bytes, the header alone takes 32)");
-  unsigned char h[PC2_header_size];
+  std::uint8_t h[PC2_header_size];
   if(!is.read(reinterpret_cast<char*>(h), PC2_header_size))
     throw IO_error(filename + ": read error in the PC2 header");
   if(std::memcmp(h, PC2_magic, 12) != 0)
     throw IO_error(filename + ": not a PC2 point cache (wrong magic, expected \"POINTCACHE2\\0\")");
 
+  Byte_reader r(h + 12, PC2_header_size - 12, filename);
   PC2_header header;
-  header.version = load_i32_le(h + 12);
-  header.number_of_points = load_i32_le(h + 16);
-  header.start_frame = load_f32_le(h + 20);
-  header.sample_rate = load_f32_le(h + 24);
-  header.number_of_samples = load_i32_le(h + 28);
+  header.version = r.read_i32();
+  header.number_of_points = r.read_i32();
+  header.start_frame = r.read_f32();
+  header.sample_rate = r.read_f32();
+  header.number_of_samples = r.read_i32();
 
   if(header.version != 1)
     throw IO_error(filename + ": unsupported PC2 version " + std::to_string(header.version)
@@ -175,15 +139,16 @@ inline void read_PC2_samples(const std::string& filename, std::ifstream& is, con
 {
   const std::size_t V = static_cast<std::size_t>(header.number_of_points);
   const std::size_t S = static_cast<std::size_t>(header.number_of_samples);
-  std::vector<unsigned char> bytes(12 * V);
+  std::vector<std::uint8_t> bytes(12 * V);
   out.resize(3 * V * S); // safe: open_PC2 checked that the file holds exactly these bytes
   for(std::size_t f = 0; f < S; ++f) {
     if(!is.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size())))
       throw IO_error(filename + ": read error in sample " + std::to_string(f)
                      + " (was the file modified while reading?)");
+    Byte_reader r(bytes.data(), bytes.size(), filename);
     double* dst = out.data() + 3 * V * f;
     for(std::size_t i = 0; i < 3 * V; ++i) {
-      const float x = load_f32_le(bytes.data() + 4 * i);
+      const float x = r.read_f32();
       if(!std::isfinite(x))
         throw Invalid_input_error(filename + ": frame " + std::to_string(f) + ", vertex "
                                   + std::to_string(i / 3) + " has a non-finite coordinate ("
@@ -301,25 +266,27 @@ inline void write_PC2(const std::string& filename, const Mesh_sequence& seq,
     throw Invalid_input_error(filename + ": the PC2 start frame and sample rate must be finite");
 
   Mesh_sequence_compression::internal::write_file_atomically(filename, [&](std::ostream& os) {
-    unsigned char h[internal::PC2_header_size];
-    std::memcpy(h, internal::PC2_magic, 12);
-    internal::store_i32_le(1, h + 12);
-    internal::store_i32_le(std::int32_t(V), h + 16);
-    internal::store_f32_le(start_frame, h + 20);
-    internal::store_f32_le(sample_rate, h + 24);
-    internal::store_i32_le(std::int32_t(F), h + 28);
-    os.write(reinterpret_cast<const char*>(h), sizeof(h));
+    std::vector<std::uint8_t> bytes;
+    bytes.reserve(std::max(internal::PC2_header_size, 12 * V));
+    internal::Byte_writer w(bytes);
+    w.write_bytes(internal::PC2_magic, 12);
+    w.write_i32(1);
+    w.write_i32(std::int32_t(V));
+    w.write_f32(start_frame);
+    w.write_f32(sample_rate);
+    w.write_i32(std::int32_t(F));
+    os.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
 
-    std::vector<unsigned char> bytes(12 * V);
     for(std::size_t f = 0; f < F; ++f) {
       const double* xyz = seq.frame(f);
+      bytes.clear();
       for(std::size_t i = 0; i < 3 * V; ++i) {
         const float x = static_cast<float>(xyz[i]); // round to nearest
         if(!std::isfinite(x))
           throw Invalid_input_error(filename + ": frame " + std::to_string(f) + ", vertex "
                                     + std::to_string(i / 3) + ": coordinate "
                                     + internal::float_to_string(xyz[i]) + " is outside the float32 range");
-        internal::store_f32_le(x, bytes.data() + 4 * i);
+        w.write_f32(x);
       }
       if(!os.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size())))
         throw IO_error(filename + ": write error in frame " + std::to_string(f));

@@ -1,10 +1,10 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Connectivity of the static mesh coder: a face traversal with gates (Edgebreaker-like, see
-// the Codec manual, "Reference-frame coder"). The encoder walks the original triangles and
-// also gives the traversal's vertex and face orders, which the other streams are coded in;
-// the decoder rebuilds the traversal faces from the stream alone.
+// Connectivity of the static mesh coder: a face traversal with gates, Edgebreaker-like (see
+// the Codec manual, section "The reference-frame coder"). The encoder walks the original
+// triangles and also gives the traversal's vertex and face orders, in which the other parts
+// are coded; the decoder rebuilds the traversal faces from the stream alone.
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_REFERENCE_FRAME_CONNECTIVITY_CODING_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_REFERENCE_FRAME_CONNECTIVITY_CODING_H

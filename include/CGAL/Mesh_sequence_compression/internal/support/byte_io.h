@@ -1,7 +1,9 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Little-endian fixed-size values, LEB128 varints and CRC32 over byte buffers.
+// Little-endian fixed-size values (integers, IEEE-754 float32 / float64), LEB128 varints and
+// CRC32 over byte buffers: the package's one byte-I/O layer (streams and PC2 files). Bytes are
+// assembled one by one, so nothing depends on the byte order of the machine.
 //
 //   std::vector<std::uint8_t> buf;          Byte_reader in(buf.data(), buf.size(), "header");
 //   Byte_writer out(buf);                   std::uint32_t m = in.read_u32();
@@ -23,6 +25,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,6 +33,10 @@ namespace CGAL {
 namespace Mesh_sequence_compression {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
+
+static_assert(std::numeric_limits<float>::is_iec559 && sizeof(float) == 4 && std::numeric_limits<double>::is_iec559
+                && sizeof(double) == 8,
+              "byte I/O needs IEEE-754 single and double precision");
 
 /// CRC-32 (IEEE 802.3, the one of zip/PNG) of `size` bytes at `data`.
 inline std::uint32_t crc32(const std::uint8_t* data, std::size_t size)
@@ -55,6 +62,15 @@ public:
   void write_u16(std::uint16_t v) { write_le(v, 2); }
   void write_u32(std::uint32_t v) { write_le(v, 4); }
   void write_u64(std::uint64_t v) { write_le(v, 8); }
+  /// two's complement, 4 bytes.
+  void write_i32(std::int32_t v) { write_u32(static_cast<std::uint32_t>(v)); }
+  /// writes the IEEE-754 bits of `v` (bit-exact round trip, NaN payloads included).
+  void write_f32(float v)
+  {
+    std::uint32_t u;
+    std::memcpy(&u, &v, 4);
+    write_u32(u);
+  }
   /// writes the IEEE-754 bits of `v` (bit-exact round trip, NaN payloads included).
   void write_f64(double v)
   {
@@ -107,6 +123,20 @@ public:
   std::uint16_t read_u16() { return static_cast<std::uint16_t>(read_le(2, "a 16-bit value")); }
   std::uint32_t read_u32() { return static_cast<std::uint32_t>(read_le(4, "a 32-bit value")); }
   std::uint64_t read_u64() { return read_le(8, "a 64-bit value"); }
+  std::int32_t read_i32()
+  {
+    const std::uint32_t u = read_u32();
+    std::int32_t v;
+    std::memcpy(&v, &u, 4);
+    return v;
+  }
+  float read_f32()
+  {
+    const std::uint32_t u = static_cast<std::uint32_t>(read_le(4, "a float"));
+    float v;
+    std::memcpy(&v, &u, 4);
+    return v;
+  }
   double read_f64()
   {
     const std::uint64_t u = read_le(8, "a double");
