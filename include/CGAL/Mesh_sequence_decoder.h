@@ -28,6 +28,7 @@
 #include <istream>
 #include <iterator>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,7 +49,11 @@ namespace CGAL {
 /// Every inconsistency of the stream (truncation, bit errors, impossible counts) raises
 /// `Mesh_sequence_compression::Corrupted_stream_error` with a message naming the section; the
 /// decoder allocates nothing from a count before the stream's size has made it plausible.
-/// A decoder object is not meant to be used from several threads at once.
+/// The const member functions of one decoder may be called from several threads at once: the
+/// sections decoded on first use are loaded under a lock, and each call decodes its frames in
+/// buffers of its own (the residual chunk a call last decoded is kept for the next call, so
+/// decoding frame after frame from one thread costs the same as decoding a range). A copy of a
+/// decoder shares the (immutable) stream bytes and nothing else: it decodes its sections again.
 ///
 /// \sa `Mesh_sequence_encoder`
 class Mesh_sequence_decoder
@@ -67,8 +72,9 @@ public:
   /// \throws Mesh_sequence_compression::Corrupted_stream_error if the stream is not one of this
   /// package, is of another format version, truncated, or its header is corrupted.
   explicit Mesh_sequence_decoder(std::istream& is)
-    : bytes_(std::make_shared<std::vector<std::uint8_t> >(std::istreambuf_iterator<char>(is),
-                                                          std::istreambuf_iterator<char>()))
+    : bytes_(std::make_shared<const std::vector<std::uint8_t> >(std::istreambuf_iterator<char>(is),
+                                                                std::istreambuf_iterator<char>())),
+      state_(new State)
   {
     read_header();
   }
@@ -76,9 +82,25 @@ public:
   /// reads the stream held in `bytes` and its header.
   /// \throws Mesh_sequence_compression::Corrupted_stream_error as the other constructor.
   explicit Mesh_sequence_decoder(std::vector<std::uint8_t> bytes)
-    : bytes_(std::make_shared<std::vector<std::uint8_t> >(std::move(bytes)))
+    : bytes_(std::make_shared<const std::vector<std::uint8_t> >(std::move(bytes))), state_(new State)
   {
     read_header();
+  }
+
+  /// copies the decoder: the copy shares the stream's bytes, not the decoded sections.
+  Mesh_sequence_decoder(const Mesh_sequence_decoder& other)
+    : bytes_(other.bytes_), header_(other.header_), state_(new State)
+  {}
+
+  /// makes this decoder a copy of `other` (see the copy constructor).
+  Mesh_sequence_decoder& operator=(const Mesh_sequence_decoder& other)
+  {
+    if(this != &other) {
+      bytes_ = other.bytes_;
+      header_ = other.header_;
+      state_.reset(new State);
+    }
+    return *this;
   }
 
   /// returns the number of vertices `V`.
@@ -183,70 +205,76 @@ public:
   /// \throws as the other overload.
   void decode_frames(std::size_t first, std::size_t last, double* xyz) const
   {
-    namespace MSCI = Mesh_sequence_compression::internal;
     check_range(first, last);
-    const MSCI::Decoded_reference_frame& ref = reference();
-    MSCI::Motion_model& m = model();
-    const MSCI::Residual_section_index& ix = residual_index();
-    const std::size_t V = number_of_vertices(), G = ix.frames_per_chunk;
-    std::vector<double>& prediction = prediction_;
-    prediction.resize(3 * V);
-    if(lossless()) {
-      // Every frame is coded, frame 0 against the reference frame's positions; a frame may
-      // refer to the earlier frames of its chunk, so the chunk is decoded from its start (and
-      // kept: the next frames continue it).
-      for(std::size_t f = first; f < last; ++f) {
-        const std::size_t c = f / G;
-        const std::size_t f0 = c * G, nf = (std::min)(number_of_frames(), f0 + G) - f0;
-        if(!lossless_chunk_ || loaded_chunk_ != c) {
-          lossless_chunk_.reset();
-          ix.chunks.check(c);
-          lossless_chunk_ = std::make_shared<MSCI::Lossless_chunk_decoder>(
-            adjacency(), m.cluster, m.K, ix.chunks.data[c], ix.chunks.size[c], V, f0, nf);
-          loaded_chunk_ = c;
-        }
-        try {
-          while(lossless_chunk_->decoded() <= f - f0) {
-            const std::size_t g = f0 + lossless_chunk_->decoded();
-            if(g == 0) std::copy(ref.positions.begin(), ref.positions.end(), prediction.begin());
-            else {
-              MSCI::decode_transform_chunk(m, g);
-              MSCI::predict_frame(m, ref.positions.data(), g, prediction.data());
-            }
-            lossless_chunk_->decode_next(prediction.data());
-          }
-        } catch(...) {
-          lossless_chunk_.reset();
-          throw;
-        }
-        const float* x = lossless_chunk_->frame(f - f0);
-        std::copy(x, x + 3 * V, xyz + 3 * V * (f - first));
-      }
-      return;
-    }
-    for(std::size_t f = first; f < last; ++f) {
-      double* out = xyz + 3 * V * (f - first);
-      if(f == 0) {
-        std::copy(ref.positions.begin(), ref.positions.end(), out);
-        continue;
-      }
-      const std::size_t c = (f - 1) / G;
-      const std::size_t f0 = c * G, nf = (std::min)(number_of_frames() - 1, f0 + G) - f0;
-      if(c != loaded_chunk_) {
-        loaded_chunk_ = std::size_t(-1);
-        ix.chunks.check(c);
-        chunk_values_.resize(3 * V * nf);
-        MSCI::decode_residual_chunk(residual_tables(), adjacency(), ix.chunks.data[c], ix.chunks.size[c], V, nf,
-                                    chunk_values_.data());
-        loaded_chunk_ = c;
-      }
-      MSCI::decode_transform_chunk(m, f);
-      MSCI::predict_frame(m, ref.positions.data(), f, prediction.data());
-      MSCI::reconstruct_frame(prediction.data(), chunk_values_.data() + 3 * V * (f - 1 - f0), ix.step, V, out);
+    Cache_lease lease(*state_);
+    Frame_cache& cache = lease.cache();
+    try {
+      if(lossless()) decode_lossless_frames(first, last, xyz, cache);
+      else decode_lossy_frames(first, last, xyz, cache);
+    } catch(...) {
+      cache.forget();
+      throw;
     }
   }
 
 private:
+  typedef Mesh_sequence_compression::internal::Decoded_reference_frame Reference_frame;
+  typedef Mesh_sequence_compression::internal::Vertex_adjacency Vertex_adjacency;
+  typedef Mesh_sequence_compression::internal::Motion_model Motion_model;
+  typedef Mesh_sequence_compression::internal::Residual_section_index Residual_index;
+  typedef Mesh_sequence_compression::internal::Residual_tables Residual_tables;
+  typedef Mesh_sequence_compression::internal::Lossless_chunk_decoder Lossless_chunk_decoder;
+
+  // What one call decodes into: the prediction buffer and the residual chunk last decoded.
+  struct Frame_cache
+  {
+    std::vector<double> prediction;
+    std::vector<std::int32_t> chunk_values;
+    std::unique_ptr<Lossless_chunk_decoder> lossless_chunk;
+    std::size_t chunk = std::size_t(-1);
+    void forget() { lossless_chunk.reset(); chunk = std::size_t(-1); }
+  };
+
+  // The sections decoded on first use, and a frame cache for the next call; `mutex` guards
+  // everything here. Loaded sections never change afterwards, except the motion model's
+  // transform chunks, each written once under the lock before any call reads it.
+  struct State
+  {
+    std::mutex mutex;
+    unsigned checked = 0; // sections whose CRC was checked, by id
+    std::unique_ptr<const Reference_frame> reference;
+    std::unique_ptr<const Vertex_adjacency> adjacency;
+    std::unique_ptr<Motion_model> model;
+    std::unique_ptr<const Residual_index> residual_index;
+    std::unique_ptr<const Residual_tables> residual_tables;
+    std::unique_ptr<Frame_cache> spare_cache;
+  };
+
+  // A call's frame cache: the decoder's spare one if no other call holds it, else a new one;
+  // handed back when the call ends.
+  class Cache_lease
+  {
+  public:
+    explicit Cache_lease(State& s) : state_(s)
+    {
+      std::lock_guard<std::mutex> lock(state_.mutex);
+      cache_ = std::move(state_.spare_cache);
+      if(!cache_) cache_.reset(new Frame_cache);
+    }
+    ~Cache_lease()
+    {
+      std::lock_guard<std::mutex> lock(state_.mutex);
+      if(!state_.spare_cache) state_.spare_cache = std::move(cache_);
+    }
+    Cache_lease(const Cache_lease&) = delete;
+    Cache_lease& operator=(const Cache_lease&) = delete;
+    Frame_cache& cache() { return *cache_; }
+
+  private:
+    State& state_;
+    std::unique_ptr<Frame_cache> cache_;
+  };
+
   void check_range(std::size_t first, std::size_t last) const
   {
     if(!(first < last && last <= number_of_frames()))
@@ -261,95 +289,175 @@ private:
     header_ = Mesh_sequence_compression::internal::read_stream_header(b.data(), b.size(), b.size());
   }
 
-  const std::uint8_t* payload(std::uint8_t id) const
+  // Every frame of a lossless stream is coded, frame 0 against the reference frame's
+  // positions; a frame may refer to the earlier frames of its chunk, so the chunk is decoded
+  // from its start (and kept: the next frames continue it).
+  void decode_lossless_frames(std::size_t first, std::size_t last, double* xyz, Frame_cache& cache) const
+  {
+    const Motion_model& m = model();
+    const Residual_index& ix = residual_index();
+    const std::size_t V = number_of_vertices(), G = ix.frames_per_chunk;
+    cache.prediction.resize(3 * V);
+    for(std::size_t f = first; f < last; ++f) {
+      const std::size_t c = f / G;
+      const std::size_t f0 = c * G, nf = (std::min)(number_of_frames(), f0 + G) - f0;
+      if(!cache.lossless_chunk || cache.chunk != c) {
+        cache.forget();
+        ix.chunks.check(c);
+        cache.lossless_chunk.reset(
+          new Lossless_chunk_decoder(adjacency(), m.cluster, m.K, ix.chunks.data[c], ix.chunks.size[c], V, f0, nf));
+        cache.chunk = c;
+      }
+      while(cache.lossless_chunk->decoded() <= f - f0) {
+        const std::size_t g = f0 + cache.lossless_chunk->decoded();
+        predict(g, cache.prediction.data());
+        cache.lossless_chunk->decode_next(cache.prediction.data());
+      }
+      const float* x = cache.lossless_chunk->frame(f - f0);
+      std::copy(x, x + 3 * V, xyz + 3 * V * (f - first));
+    }
+  }
+
+  // Frame 0 is the reference frame; frame f >= 1 is its motion prediction plus the
+  // dequantized residuals of its chunk.
+  void decode_lossy_frames(std::size_t first, std::size_t last, double* xyz, Frame_cache& cache) const
+  {
+    const Reference_frame& ref = reference();
+    const Residual_index& ix = residual_index();
+    const std::size_t V = number_of_vertices(), G = ix.frames_per_chunk;
+    cache.prediction.resize(3 * V);
+    for(std::size_t f = first; f < last; ++f) {
+      double* out = xyz + 3 * V * (f - first);
+      if(f == 0) {
+        std::copy(ref.positions.begin(), ref.positions.end(), out);
+        continue;
+      }
+      const std::size_t c = (f - 1) / G;
+      const std::size_t f0 = c * G, nf = (std::min)(number_of_frames() - 1, f0 + G) - f0;
+      if(c != cache.chunk) {
+        cache.forget();
+        ix.chunks.check(c);
+        cache.chunk_values.resize(3 * V * nf);
+        Mesh_sequence_compression::internal::decode_residual_chunk(residual_tables(), adjacency(), ix.chunks.data[c],
+                                                                   ix.chunks.size[c], V, nf, cache.chunk_values.data());
+        cache.chunk = c;
+      }
+      predict(f, cache.prediction.data());
+      Mesh_sequence_compression::internal::reconstruct_frame(cache.prediction.data(),
+                                                             cache.chunk_values.data() + 3 * V * (f - 1 - f0), ix.step,
+                                                             V, out);
+    }
+  }
+
+  // The motion prediction of frame f (frame 0: the reference frame's positions).
+  void predict(std::size_t f, double* out) const
+  {
+    const Reference_frame& ref = reference();
+    if(f == 0) {
+      std::copy(ref.positions.begin(), ref.positions.end(), out);
+      return;
+    }
+    const Motion_model& m = model();
+    {
+      std::lock_guard<std::mutex> lock(state_->mutex);
+      Mesh_sequence_compression::internal::decode_transform_chunk(*state_->model, f);
+    }
+    Mesh_sequence_compression::internal::predict_frame(m, ref.positions.data(), f, out);
+  }
+
+  // The payload of section `id`, its CRC checked on first use; the caller holds the lock.
+  const std::uint8_t* payload_locked(std::uint8_t id) const
   {
     const Mesh_sequence_compression::internal::Section_entry* s = header_.find(id);
     const std::uint8_t* p = bytes_->data() + s->offset;
-    if(!(checked_ & (1u << id))) {
+    if(!(state_->checked & (1u << id))) {
       Mesh_sequence_compression::internal::check_section_crc(*s, p);
-      checked_ |= 1u << id;
+      state_->checked |= 1u << id;
     }
     return p;
   }
   std::size_t length(std::uint8_t id) const { return std::size_t(header_.find(id)->length); }
   std::size_t checked_length(std::uint8_t id) const { return std::size_t(header_.find(id)->checked); }
 
-  const Mesh_sequence_compression::internal::Decoded_reference_frame& reference() const
+  const Reference_frame& reference_locked() const
   {
     namespace MSCI = Mesh_sequence_compression::internal;
-    if(!reference_) {
-      const std::uint8_t* p = payload(MSCI::reference_mesh_section);
-      reference_ = std::make_shared<MSCI::Decoded_reference_frame>(MSCI::decode_reference_frame(
-        p, length(MSCI::reference_mesh_section), number_of_vertices(), number_of_triangles(), header_.reference_bits));
-    }
-    return *reference_;
+    if(!state_->reference)
+      state_->reference.reset(new Reference_frame(MSCI::decode_reference_frame(
+        payload_locked(MSCI::reference_mesh_section), length(MSCI::reference_mesh_section), number_of_vertices(),
+        number_of_triangles(), header_.reference_bits)));
+    return *state_->reference;
   }
 
-  const Mesh_sequence_compression::internal::Vertex_adjacency& adjacency() const
+  const Vertex_adjacency& adjacency_locked() const
   {
-    if(!adjacency_)
-      adjacency_ = std::make_shared<Mesh_sequence_compression::internal::Vertex_adjacency>(number_of_vertices(),
-                                                                                          reference().triangles);
-    return *adjacency_;
+    if(!state_->adjacency)
+      state_->adjacency.reset(new Vertex_adjacency(number_of_vertices(), reference_locked().triangles));
+    return *state_->adjacency;
   }
 
-  Mesh_sequence_compression::internal::Motion_model& model() const
+  const Motion_model& model_locked() const
   {
     namespace MSCI = Mesh_sequence_compression::internal;
-    if(!model_) {
-      auto m = std::make_shared<MSCI::Motion_model>();
+    if(!state_->model) {
+      std::unique_ptr<Motion_model> m(new Motion_model);
       m->V = number_of_vertices();
       m->F = number_of_frames();
       m->K = number_of_clusters();
       m->bits = header_.side_information_bits;
-      const MSCI::Vertex_adjacency& adj = adjacency();
-      m->cluster = MSCI::decode_key_vector(adj, m->K, payload(MSCI::key_vector_section), length(MSCI::key_vector_section));
+      const Vertex_adjacency& adj = adjacency_locked();
+      m->cluster = MSCI::decode_key_vector(adj, m->K, payload_locked(MSCI::key_vector_section),
+                                           length(MSCI::key_vector_section));
       for(std::uint32_t c : m->cluster)
         if(c >= m->K)
           throw Mesh_sequence_compression::Corrupted_stream_error(
             "compressed mesh sequence: section key_vector: cluster index out of range");
       m->candidates = MSCI::cluster_neighbors(adj, m->cluster, m->K);
-      MSCI::read_transforms_index(*m, reference().positions.data(), payload(MSCI::transforms_section),
+      MSCI::read_transforms_index(*m, reference_locked().positions.data(), payload_locked(MSCI::transforms_section),
                                   length(MSCI::transforms_section), checked_length(MSCI::transforms_section));
-      MSCI::decode_weights(*m, adj, payload(MSCI::weights_section), length(MSCI::weights_section));
-      model_ = m;
+      MSCI::decode_weights(*m, adj, payload_locked(MSCI::weights_section), length(MSCI::weights_section));
+      state_->model = std::move(m);
     }
-    return *model_;
+    return *state_->model;
   }
 
-  const Mesh_sequence_compression::internal::Residual_section_index& residual_index() const
+  const Residual_index& residual_index_locked() const
   {
     namespace MSCI = Mesh_sequence_compression::internal;
-    if(!residual_index_)
-      residual_index_ = std::make_shared<MSCI::Residual_section_index>(
-        MSCI::read_residual_index(payload(MSCI::residuals_section), length(MSCI::residuals_section),
-                                  checked_length(MSCI::residuals_section), number_of_vertices(),
-                                  lossless() ? number_of_frames() : number_of_frames() - 1));
-    return *residual_index_;
+    if(!state_->residual_index)
+      state_->residual_index.reset(new Residual_index(MSCI::read_residual_index(
+        payload_locked(MSCI::residuals_section), length(MSCI::residuals_section),
+        checked_length(MSCI::residuals_section), number_of_vertices(),
+        lossless() ? number_of_frames() : number_of_frames() - 1)));
+    return *state_->residual_index;
   }
 
-  const Mesh_sequence_compression::internal::Residual_tables& residual_tables() const
+  const Residual_tables& residual_tables_locked() const
   {
-    namespace MSCI = Mesh_sequence_compression::internal;
-    if(!residual_tables_) {
-      const MSCI::Residual_section_index& ix = residual_index();
-      residual_tables_ = std::make_shared<MSCI::Residual_tables>(MSCI::read_residual_tables(ix.tables, ix.tables_size));
+    if(!state_->residual_tables) {
+      const Residual_index& ix = residual_index_locked();
+      state_->residual_tables.reset(
+        new Residual_tables(Mesh_sequence_compression::internal::read_residual_tables(ix.tables, ix.tables_size)));
     }
-    return *residual_tables_;
+    return *state_->residual_tables;
   }
 
-  std::shared_ptr<std::vector<std::uint8_t> > bytes_;
+  // Each loads its section on first use, under the lock; what it returns never changes.
+  const Reference_frame& reference() const { return locked(&Mesh_sequence_decoder::reference_locked); }
+  const Vertex_adjacency& adjacency() const { return locked(&Mesh_sequence_decoder::adjacency_locked); }
+  const Motion_model& model() const { return locked(&Mesh_sequence_decoder::model_locked); }
+  const Residual_index& residual_index() const { return locked(&Mesh_sequence_decoder::residual_index_locked); }
+  const Residual_tables& residual_tables() const { return locked(&Mesh_sequence_decoder::residual_tables_locked); }
+  template <typename T>
+  const T& locked(const T& (Mesh_sequence_decoder::*load)() const) const
+  {
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    return (this->*load)();
+  }
+
+  std::shared_ptr<const std::vector<std::uint8_t> > bytes_;
   Mesh_sequence_compression::internal::Stream_header header_;
-  mutable unsigned checked_ = 0;
-  mutable std::shared_ptr<Mesh_sequence_compression::internal::Decoded_reference_frame> reference_;
-  mutable std::shared_ptr<Mesh_sequence_compression::internal::Vertex_adjacency> adjacency_;
-  mutable std::shared_ptr<Mesh_sequence_compression::internal::Motion_model> model_;
-  mutable std::shared_ptr<Mesh_sequence_compression::internal::Residual_section_index> residual_index_;
-  mutable std::shared_ptr<Mesh_sequence_compression::internal::Residual_tables> residual_tables_;
-  mutable std::vector<double> prediction_;
-  mutable std::vector<std::int32_t> chunk_values_;
-  mutable std::shared_ptr<Mesh_sequence_compression::internal::Lossless_chunk_decoder> lossless_chunk_;
-  mutable std::size_t loaded_chunk_ = std::size_t(-1);
+  std::unique_ptr<State> state_;
 };
 
 } // namespace CGAL

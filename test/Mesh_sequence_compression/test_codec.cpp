@@ -35,6 +35,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace MSC = CGAL::Mesh_sequence_compression;
@@ -500,6 +501,44 @@ MSC_TEST_CASE("encoding is deterministic, and frame ranges decode as the slices 
     }
   MSC_CHECK_THROWS(decoder.decode_frames(5, 5), MSC::Invalid_input_error, "range");
   MSC_CHECK_THROWS(decoder.decode_frames(0, 49), MSC::Invalid_input_error, "range");
+}
+
+MSC_TEST_CASE("one decoder's const methods from several threads at once; copies share no mutable state")
+{
+  const std::string lossy = encode_with(sample(), octant_clusters(sample()), 6.0);
+  const std::string lossless = encode_lossless(to_float32(sample()), octant_clusters(sample()));
+  for(const std::string* stream : {&lossy, &lossless}) {
+    const MSC::Mesh_sequence expected = CGAL::Mesh_sequence_decoder(to_bytes(*stream)).decode();
+    const std::size_t V = expected.number_of_vertices(), F = expected.number_of_frames();
+    // A fresh decoder: the threads race for the first use of every section.
+    const CGAL::Mesh_sequence_decoder shared(to_bytes(*stream));
+    const unsigned T = 6;
+    std::vector<int> ok(T, 0);
+    std::vector<std::thread> threads;
+    for(unsigned t = 0; t < T; ++t)
+      threads.emplace_back([&, t]() {
+        bool same = true;
+        std::vector<double> frame(3 * V);
+        // every thread walks the frames in its own order, one call per frame
+        for(std::size_t k = 0; k < F; ++k) {
+          const std::size_t f = (k * (2 * t + 1) + 7 * t) % F;
+          shared.decode_frames(f, f + 1, frame.data());
+          same = same && std::equal(frame.begin(), frame.end(), expected.frame(f));
+        }
+        same = same && shared.key_vector().size() == V;
+        ok[t] = same ? 1 : 0;
+      });
+    for(std::thread& th : threads) th.join();
+    MSC_CHECK(std::count(ok.begin(), ok.end(), 1) == int(T));
+    // A copy, made after the original decoded, decodes on its own; so does an assigned one.
+    CGAL::Mesh_sequence_decoder copy(shared);
+    CGAL::Mesh_sequence_decoder assigned(to_bytes(lossy));
+    assigned = shared;
+    MSC_CHECK(copy.number_of_frames() == F && assigned.lossless() == shared.lossless());
+    const MSC::Mesh_sequence a = copy.decode_frames(F / 2, F), b = assigned.decode();
+    MSC_CHECK(std::equal(a.coordinates().begin(), a.coordinates().end(), expected.frame(F / 2)));
+    MSC_CHECK(b.coordinates() == expected.coordinates());
+  }
 }
 
 MSC_TEST_CASE("lossless: float32 input decodes bit for bit, frame 0 included, edge values too, deterministic bytes")
