@@ -1,49 +1,11 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Residual coder 2 ("lossless float32"): the paper's lossless option. Every coordinate x
-// (a float32) is coded relative to its prediction p (a double computed identically by the
-// encoder and the decoder) rounded to float32, pf: the value coded is
-//   d = ord(x) - ord(pf),
-// ord the monotone bijection of the finite float32 bit patterns onto integers (negative
-// floats have their 31 low bits flipped, so -0 -> -1, +0 -> 0, and consecutive floats map
-// to consecutive integers). |d| < 2^32 for finite floats. d is coded as zero? (adaptive bit),
-// sign (adaptive bit per axis), then |d| - 1 with an adaptive Exp-Golomb model: its bit length
-// (the "exponent" of the error, adaptive 33-symbol model), its two leading bits adaptive, the
-// rest (the "mantissa" of the error) raw. Contexts: the axis x the rounded mean of the bit
-// lengths of |d| over the vertex's already-coded neighbours on the same axis and at the vertex
-// itself in the chunk's previous frame (35 classes, "nothing coded yet" included): a badly
-// predicted region has large errors everywhere, and stays badly predicted.
-//
-// The decoder has the exact earlier frames, so the prediction is chosen per frame and per
-// cluster among (M_f: the motion model's prediction of frame f, M_0 the dequantized frame 0;
-// r_g = x_g - M_g: the residual of an already-decoded frame g; mean_n: over the vertex's
-// neighbours already decoded in the current frame, those of smaller index):
-//   0 motion:           M_f
-//   1 temporal:         M_f + r_{f-1}                             (the residual persists)
-//   2 temporal2:        M_f + t,  t = 2 r_{f-1} - r_{f-2}         (the residual moves linearly)
-//   3 spatial:          M_f + mean_n r_{f,n}                      (the residual is smooth)
-//   4 spatiotemporal:   M_f + r_{f-1} + mean_n (r_{f,n} - r_{f-1,n})
-//   5 spatiotemporal2:  M_f + t + mean_n (r_{f,n} - t_n)
-//   6 copy:             x_g, g any earlier frame of the chunk     (repeated poses, cycles)
-// (the spatial modes without decoded neighbours drop the mean). The encoder chooses by an
-// estimate of the coded bits (lossless_cost of the very predictions the decoder makes); copy
-// references are searched up to max_lossless_copy_reach frames back, on a subset of the
-// vertices first.
-//
-// Random access: the residual section is chunked as coder 3's (frames 0..F-1; steps stored as
-// 1, no tables), each chunk an independent range-coder stream; a frame refers only to frames of its own
-// chunk (a chunk's first frame uses modes 0 and 3), so decoding frame f costs decoding the
-// frames of its chunk up to f. The encoder picks the frames per chunk G among the default
-// (about 2^14 coordinates per chunk) times powers of two, up to F and at most
-// max_lossless_chunk_coordinates coordinates: the smallest G whose estimated size is within
-// lossless_chunk_tolerance of the best. Longer chunks find more references (a gallop cycle
-// repeats after 24 frames) at the price of a longer seek.
-//
-// A chunk: for each frame, for each cluster its mode (adaptive 7-symbol model, context the
-// cluster's mode in the previous frame) and for a copy the frame copied (a bit "same offset
-// f - g as this cluster's previous copy", else f - 1 - g with an adaptive Exp-Golomb model);
-// then the d of the vertices in order, x y z interleaved.
+// Residual coder 2 ("lossless float32"): every float32 coordinate is coded as its distance,
+// in units in the last place, from the float32 rounding of a prediction that the encoder and
+// the decoder compute identically; the prediction is chosen per frame and cluster among
+// motion, temporal, spatial, spatio-temporal and copy modes. The modes, the contexts, the
+// chunking and the figures: the manual, "Lossless mode".
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_RESIDUAL_CODING_LOSSLESS_RESIDUAL_CODER_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_RESIDUAL_CODING_LOSSLESS_RESIDUAL_CODER_H
@@ -52,6 +14,7 @@
 #include <CGAL/Mesh_sequence_compression/internal/entropy_coding/Range_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/residual_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/mesh/vertex_adjacency.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/parallel_for.h>
 
 #include <algorithm>
 #include <cfloat>
@@ -60,7 +23,6 @@
 #include <cstring>
 #include <memory>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -410,21 +372,6 @@ private:
   std::vector<std::uint32_t> reference_, last_offset_;
 };
 
-/// Runs `job(i)` for i in [0, n) on up to `threads` threads.
-template <typename Job>
-void lossless_parallel_for(std::size_t n, unsigned threads, const Job& job)
-{
-  threads = unsigned((std::max)(std::size_t(1), (std::min)(std::size_t(threads), n)));
-  auto work = [&](std::size_t first) {
-    for(std::size_t i = first; i < n; i += threads) job(i);
-  };
-  if(threads == 1) { work(0); return; }
-  std::vector<std::thread> pool;
-  for(unsigned t = 1; t < threads; ++t) pool.emplace_back(work, std::size_t(t));
-  work(0);
-  for(std::thread& t : pool) t.join();
-}
-
 /// The encoder's choices for the frames `x` (F frames of 3 V float32 values), their motion
 /// predictions and residuals: the chunk length (the shortest candidate within
 /// lossless_chunk_tolerance of the best estimated size), then per frame and cluster the mode of
@@ -444,7 +391,7 @@ inline Lossless_plan plan_lossless_coding(const Vertex_adjacency& adj, const std
   // Estimated costs of modes 0-4 per frame and cluster (as if every earlier frame were in the chunk).
   const unsigned M5 = lossless_copy;
   std::vector<std::uint64_t> cost(F * M5 * K, 0);
-  lossless_parallel_for(F, threads, [&](std::size_t f) {
+  parallel_for(F, threads, [&](std::size_t f) {
     Lossless_frame_inputs in;
     in.motion = motion + N * f;
     in.residual = residual + N * f;
@@ -467,7 +414,7 @@ inline Lossless_plan plan_lossless_coding(const Vertex_adjacency& adj, const std
   const std::size_t stride = 7;
   const std::size_t reach = (std::min)(G_max - 1, max_lossless_copy_reach);
   std::vector<std::vector<std::uint64_t> > sampled(F); // sampled[f][i]: frame f copied from f - 1 - i
-  lossless_parallel_for(F, threads, [&](std::size_t f) {
+  parallel_for(F, threads, [&](std::size_t f) {
     sampled[f].assign((std::min)(f, reach), 0);
     for(std::size_t i = 0; i < sampled[f].size(); ++i) {
       const std::size_t g = f - 1 - i;
@@ -524,7 +471,7 @@ inline Lossless_plan plan_lossless_coding(const Vertex_adjacency& adj, const std
   if(candidates.size() > 1) {
     const std::size_t C = candidates.size();
     std::vector<std::uint64_t> per_frame(F * C);
-    lossless_parallel_for(F, threads, [&](std::size_t f) {
+    parallel_for(F, threads, [&](std::size_t f) {
       Copy_costs cache;
       for(std::size_t i = 0; i < C; ++i) per_frame[f * C + i] = choose(f, f - f % candidates[i], 1, cache, nullptr, nullptr);
     });
@@ -543,7 +490,7 @@ inline Lossless_plan plan_lossless_coding(const Vertex_adjacency& adj, const std
   plan.K = K;
   plan.mode.assign(F * K, std::uint8_t(lossless_motion));
   plan.reference.assign(F * K, 0);
-  lossless_parallel_for(F, threads, [&](std::size_t f) {
+  parallel_for(F, threads, [&](std::size_t f) {
     Copy_costs cache;
     choose(f, f - f % G, 2, cache, plan.mode.data() + f * K, plan.reference.data() + f * K);
   });

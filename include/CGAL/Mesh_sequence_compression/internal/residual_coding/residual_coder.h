@@ -1,24 +1,12 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Residual coder 3 ("context rANS"): the quantized prediction errors n = round(r / q_a) of
-// frames 1..F-1, by groups of frames ("chunks"), each chunk an independent rANS stream, so any
-// frame decodes from the side information and its chunk.
-//
-// Within a chunk, frames in order, vertices in order, x y z interleaved. Each integer is one
-// symbol, clamp(n, -15, 15) + 15, of one of 54 static distributions (contexts): the axis (3)
-// x the mean magnitude of the same axis at the vertex's already-coded neighbours (6 classes,
-// "no neighbour coded" included) x the magnitude of the vertex's axes already coded (3
-// classes). Prediction errors are spatially clustered (a badly predicted region) and the axes
-// of one vertex are correlated, which these contexts capture. |n| >= 15 (symbols 0 and 30)
-// is followed by e = |n| - 15 as its bit length (a static distribution per axis) and the bits
-// below its leading one. The distributions are measured by the encoder over the whole
-// sequence and stored once, in the section's index: no chunk pays for learning them, and
-// decoding a value is a table look-up (the speed of the decoder is set by this coder).
-//
-// Section layout: f64 step[3]; varint T, T bytes of tables (range coded, see
-// write_residual_tables); varint frames per chunk G; the chunk index (chunk_index.h); the
-// chunks. The lossless coder (2) uses the same layout with no tables.
+// Residual coder 3 ("context rANS"): the quantized prediction errors of frames 1..F-1, by
+// chunks of whole frames, each an independent rANS stream (any frame decodes from the side
+// information and its chunk). Each value is a symbol of one of 54 static distributions
+// (axis x neighbours' magnitude x own coded axes), measured by the encoder and stored once in
+// the section's index, so no chunk pays for learning them and decoding is a table look-up.
+// Contexts and layout: the manual, "The scheme", item 6, and "Bitstream".
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_RESIDUAL_CODING_RESIDUAL_CODER_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_RESIDUAL_CODING_RESIDUAL_CODER_H
@@ -30,13 +18,13 @@
 #include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/chunk_index.h>
 #include <CGAL/Mesh_sequence_compression/internal/mesh/vertex_adjacency.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/parallel_for.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -261,20 +249,10 @@ std::vector<std::vector<std::uint8_t> > encode_chunks_in_parallel(std::size_t fr
 {
   const std::size_t C = (frames + frames_per_chunk - 1) / frames_per_chunk;
   std::vector<std::vector<std::uint8_t> > chunks(C);
-  auto work = [&](std::size_t first, std::size_t step) {
-    for(std::size_t c = first; c < C; c += step) {
-      const std::size_t f0 = c * frames_per_chunk, f1 = (std::min)(frames, f0 + frames_per_chunk);
-      chunks[c] = encode_chunk(f0, f1 - f0);
-    }
-  };
-  threads = (std::max)(1u, (std::min)(threads, unsigned(C)));
-  if(threads == 1) work(0, 1);
-  else {
-    std::vector<std::thread> pool;
-    for(unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
-    work(0, threads);
-    for(std::thread& t : pool) t.join();
-  }
+  parallel_for(C, threads, [&](std::size_t c) {
+    const std::size_t f0 = c * frames_per_chunk, f1 = (std::min)(frames, f0 + frames_per_chunk);
+    chunks[c] = encode_chunk(f0, f1 - f0);
+  });
   return chunks;
 }
 
