@@ -9,6 +9,7 @@
 #include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/sequence_encoder.h>
+#include <CGAL/Mesh_sequence_compression/metrics.h>
 #include <CGAL/Mesh_sequence_compression/parameters.h>
 #include <CGAL/Reeb_graph_segmentation.h>
 
@@ -295,11 +296,38 @@ private:
                                        + " clusters, more than the format's 4096");
     }
     clock.lap("segmentation");
-    const std::vector<std::uint8_t> bytes = MSC::internal::encode_sequence(seq, clusters, K, settings_, stats, clock);
-    os.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    const MSC::internal::Encoded_sequence encoded = MSC::internal::encode_sequence(seq, clusters, K, settings_, stats, clock);
+    set_rates_and_errors(seq, encoded, stats);
+    clock.lap("writing");
+    if(settings_.progress) settings_.progress("done", 1);
+    os.write(reinterpret_cast<const char*>(encoded.bytes.data()), std::streamsize(encoded.bytes.size()));
     if(!os) throw MSC::IO_error("Mesh_sequence_encoder: writing the stream failed");
     clock.stop();
     return stats;
+  }
+
+  // The rates of the stream, and the errors of what the decoder will reconstruct.
+  static void set_rates_and_errors(const Mesh_sequence_compression::Mesh_sequence& seq,
+                                   const Mesh_sequence_compression::internal::Encoded_sequence& encoded, Statistics& stats)
+  {
+    namespace MSC = Mesh_sequence_compression;
+    const std::size_t V = seq.number_of_vertices(), F = seq.number_of_frames();
+    const std::uint64_t total_bits = 8 * std::uint64_t(encoded.bytes.size());
+    stats.bpvf = MSC::bpvf(total_bits, V, F);
+    stats.bpvf_without_frame0 = MSC::bpvf_without_frame0(total_bits, 8 * std::uint64_t(encoded.reference_bytes), V, F);
+    stats.reference_bits_per_vertex = 8.0 * double(encoded.reference_bytes) / double(V);
+    if(encoded.reconstruction.number_of_frames() == 0) { // lossless
+      stats.minimum_bpvf = stats.bpvf;
+      stats.kg_error = 0;
+      stats.rmse = 0;
+      return;
+    }
+    try {
+      stats.kg_error = MSC::kg_error(seq, encoded.reconstruction);
+    } catch(const MSC::Invalid_input_error&) {
+      stats.kg_error = 0; // the original never moves away from its centroids
+    }
+    stats.rmse = MSC::rmse(seq, encoded.reconstruction);
   }
 
   Mesh_sequence_compression::Mesh_sequence reference_;

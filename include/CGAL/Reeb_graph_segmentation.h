@@ -18,6 +18,7 @@
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/motion_refinement.h>
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/principal_curvatures.h>
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/reeb_graph_construction.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/stopwatch.h>
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/feature_points.h>
 #include <CGAL/Mesh_sequence_compression/internal/mesh/segmentation_mesh.h>
 
@@ -55,20 +56,6 @@ auto with_segmentation_eigenpairs(const NamedParameters& np)
     return np;
 }
 
-class Stopwatch
-{
-public:
-  Stopwatch() : start_(std::chrono::steady_clock::now()) {}
-  double lap()
-  {
-    const auto now = std::chrono::steady_clock::now();
-    const double s = std::chrono::duration<double>(now - start_).count();
-    start_ = now;
-    return s;
-  }
-private:
-  std::chrono::steady_clock::time_point start_;
-};
 
 } // namespace internal
 } // namespace Mesh_sequence_compression

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Error and rate measures of animated meshes, defined as in the package's design notes
-// (DESIGN.md §5); tests and benchmarks depend on these exact definitions.
+// Error and rate measures of animated meshes, defined as in the field (the KG error in its
+// consensus form, see kg_error()); tests and benchmarks depend on these exact definitions.
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_METRICS_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_METRICS_H

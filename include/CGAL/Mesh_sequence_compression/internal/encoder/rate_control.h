@@ -55,12 +55,11 @@ inline Subband_curve subband_curve(const double* residuals, std::size_t count, s
     std::fill(histogram.begin(), histogram.end(), 0u);
     const double inv = 1.0 / q;
     double d = 0, escape_bits = 0;
-    std::size_t in_range = 0;
     for(double r : s) {
       const std::int32_t n = quantize_residual(r, inv, rounding);
       const double e = r - double(n) * q;
       d += e * e;
-      if(n >= -span && n <= span) { ++histogram[std::size_t(n + span)]; ++in_range; }
+      if(n >= -span && n <= span) ++histogram[std::size_t(n + span)];
       else escape_bits += 2.0 * std::log2(std::abs(double(n))) + 2.0; // Exp-Golomb-like cost
     }
     double h = 0;
@@ -68,7 +67,6 @@ inline Subband_curve subband_curve(const double* residuals, std::size_t count, s
       if(k) h -= double(k) * std::log2(double(k) / double(s.size()));
     c.distortion.push_back(d * scale);
     c.bits.push_back((h + escape_bits) * scale);
-    (void)in_range;
   }
   return c;
 }

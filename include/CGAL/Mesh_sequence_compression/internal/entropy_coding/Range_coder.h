@@ -1,28 +1,15 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// A byte-oriented adaptive range coder (arithmetic coder) and its models.
+// A byte-oriented adaptive range coder (32-bit range, carry propagation as in LZMA's) and its
+// adaptive models. The decoder reads exactly the bytes the encoder wrote and never reads out of
+// bounds (past the end: zeros and an overrun flag; impossible codes: a corruption flag, both
+// reported by failed()/check()). Models adapt identically on both sides and must be used in
+// the same order.
 //
-//   Range_encoder enc;                      Range_decoder dec(bytes.data(), bytes.size());
-//   Adaptive_bit_model b;                   Adaptive_bit_model b;          // same models,
-//   Adaptive_integer_model m;               Adaptive_integer_model m;      // same order
-//   enc.encode_bit(b, 1);                   unsigned x = dec.decode_bit(b);
-//   enc.encode_signed(m, -42);              std::int32_t y = dec.decode_signed(m);
-//   std::vector<std::uint8_t> bytes = enc.finish();
-//   ...                                     if(dec.failed()) throw ...;   // or dec.check("what")
-//
-// Coder: 32-bit range, 64-bit low with carry propagation through a cached byte and a run of
-// 0xFF bytes (the scheme of LZMA's range coder). The encoder writes exactly 4 + (number of
-// normalisation shifts) bytes, and the decoder reads exactly as many, so a valid stream never
-// makes the decoder read past its end. The decoder never reads out of bounds: past the end it
-// reads zeros and sets an overrun flag; a code value that no encoder can produce sets a
-// corruption flag. Both are reported by failed(); the caller turns them into
-// Corrupted_stream_error (check()). Decoding hostile bytes is free of undefined behaviour:
-// every table index is clamped.
-//
-// Models adapt identically on both sides; a model must be used by the decoder in exactly the
-// order the encoder used it. All models are plain values (copyable, no heap except
-// Adaptive_symbol_model), so arrays of contexts are cheap.
+//   Range_encoder enc; Adaptive_integer_model m; enc.encode_signed(m, -42); bytes = enc.finish();
+//   Range_decoder dec(bytes.data(), bytes.size()); Adaptive_integer_model m;
+//   std::int32_t y = dec.decode_signed(m); dec.check("what");
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENTROPY_CODING_RANGE_CODER_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENTROPY_CODING_RANGE_CODER_H

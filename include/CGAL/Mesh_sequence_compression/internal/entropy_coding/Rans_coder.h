@@ -1,24 +1,14 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// A range asymmetric numeral system (rANS) coder with static frequency tables: the fast
-// path of the lossy residuals, where decoding speed matters most.
+// A range asymmetric numeral system (rANS) coder with static 12-bit frequency tables: the
+// fast path of the lossy residuals (decoding a symbol is one look-up, one multiplication and at
+// most two byte reads). The encoder codes backwards in finish(); the decoder must end on the
+// encoder's initial state with every byte consumed, which check() verifies. Hostile bytes
+// cause no undefined behaviour: past the end zeros are read and an overrun flag is set.
 //
-//   Rans_table t(counts, n);           // frequencies normalised to 2^12 (both sides build
-//   Rans_encoder enc;                  // the same table from the same frequencies)
-//   enc.put_symbol(t, s); ...          Rans_decoder dec(bytes.data(), bytes.size());
-//   std::vector<std::uint8_t> b =      unsigned s = dec.get_symbol(t); ...
-//     enc.finish();                    dec.check("what");   // state and length verified
-//
-// rANS codes last-in first-out: the encoder records the symbols and codes them backwards in
-// finish(), so the decoder reads them forwards. State x in [2^23, 2^31), byte-wise
-// renormalisation, probabilities on 12 bits (decoding a symbol is one table look-up, one
-// multiplication and at most two byte reads: no division, no data-dependent search).
-// The encoder starts from x = 2^23 and the decoder must end on exactly that state with every
-// byte consumed, which check() verifies: a valid stream never reads past its end, and a
-// corrupted one is caught there (or earlier by the caller's CRC). Decoding hostile bytes is
-// free of undefined behaviour: a table never has an empty slot, past the end zeros are read
-// and an overrun flag is set.
+//   Rans_table t(counts, n);   Rans_encoder enc; enc.put_symbol(t, s); ... bytes = enc.finish();
+//   Rans_decoder dec(bytes.data(), bytes.size()); s = dec.get_symbol(t); ... dec.check("what");
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENTROPY_CODING_RANS_CODER_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENTROPY_CODING_RANS_CODER_H

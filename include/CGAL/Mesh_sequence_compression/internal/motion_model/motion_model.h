@@ -2,39 +2,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The piecewise-affine motion model of Hachani et al. (eqs. 3-5): per-cluster, per-frame
-// affine transforms AT_i^k fitted against the decoded reference frame, per-vertex weights
-// over the vertex's own cluster and the clusters adjacent to it, their quantization and
-// entropy coding, and the prediction of a frame from the dequantized model.
-//
-// Closed loop: the encoder fits the transforms against the decoded frame 0, quantizes them,
-// fits the weights using the *dequantized* transforms, quantizes the weights, and predicts
-// with predict_frame(), the very function the decoder calls on the same dequantized values.
-//
-// Quantization (b = side-information bits). The position resolution is e = s 2^-b, s the
-// bounding-box diagonal of the decoded frame 0 (stored as a double): that of a b-bit
-// reference frame. A transform of cluster k is written about the cluster's centroid c_k in
-// the decoded frame 0, y = (I + M)(x - c_k) + c_k + d, and coded as the displacement d of the
-// centroid, step e, and the 9 entries of M, step e / r_k, r_k the RMS distance of the
-// cluster's vertices to c_k (at least e). Each entry then moves the cluster's vertices by
-// about e, whatever the cluster's size, so small clusters, whose linear part is poorly
-// determined and matters little, do not cost more bits than large ones. c_k and r_k are
-// computed from the decoded frame 0 and the key vector by the same function on both sides.
-// Transforms are coded by chunks of consecutive frames (enough for about 8,192 entries per
-// chunk), each an independent range-coder stream with its own CRC, so that a frame's
-// transforms decode without the other chunks'. Within a chunk an entry is coded as the
-// difference from a prediction by the previous frames of the chunk (order 1: q_{i-1}; order 2:
-// 2 q_{i-1} - q_{i-2}; the encoder keeps the cheaper order; before the chunk's first frame,
-// q = 0, the identity). |q| <= 2^28: the encoder rejects motions too large for that (they
-// would move a cluster by more than 2^16 bounding-box diagonals).
-// Weights: w_own = 1 - sum of the others (an affine combination), so only the weights of
-// the adjacent clusters are coded, with step 2^-(b-2). They minimise eq. 5 with a small
-// ridge pulling them to zero (that is, towards the own cluster's transform alone):
-//   min_w sum_i |D_i w - r_i|^2 + rho |w|^2,  D_i = [p_i^k - p_i^own]_k,  r_i = x_i - p_i^own,
-// rho = 1e-3 trace(G) / m. A vertex keeps weights only if the estimated residual bits
-// saved exceed the bits the weights cost; otherwise it follows its own cluster alone.
-// Degenerate clusters (one vertex, collinear, flat, empty): the transform fitted is the
-// minimum-norm *displacement* added to the identity, so what the cluster cannot determine
-// stays unmoved rather than collapsed.
+// affine transforms and per-vertex weights, their quantization and coding, and the prediction
+// of a frame from the dequantized model. Closed loop: the encoder fits the weights with the
+// dequantized transforms and predicts with predict_frame(), the very function the decoder
+// calls on the same values. The design (quantization about the cluster centroids, chunks,
+// the ridge of the weights, degenerate clusters): the manual, "The scheme", items 3 and 4.
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_MOTION_MODEL_MOTION_MODEL_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_MOTION_MODEL_MOTION_MODEL_H

@@ -2,26 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The container of a compressed mesh sequence: magic number, format version, a header
-// (counts and parameters) with a table of sections (id, length, CRC32), a CRC32 of all of
-// that, then the section payloads in table order.
-//
-//   offset 0   "MSQC"                         4 bytes
-//              format version                 u16 (little-endian)
-//              header length H                u32
-//              header body                    H bytes:
-//                 varint V, varint F, varint number_of_triangles, varint K
-//                 u8 reference bits, u8 side-information bits, u8 residual coder id, u8 flags
-//                 f64 target bpvf (informational)
-//                 varint n, then n x { u8 section id, varint length, varint checked length P,
-//                                      u32 CRC32 of the payload's first P bytes }
-//              u32 CRC32 of every byte above
-//              payloads, in table order; their lengths add up exactly to the rest of the stream
-//
-// P is the whole payload except for chunked sections (transforms, residuals), where it is the
-// section's index and every chunk has its own CRC there (chunk_index.h), so decoding a few
-// frames checks only the bytes it reads. Reading checks everything against the bytes
-// actually present and against sane limits before anything is allocated from a count.
-// Version 2: chunked transforms, per-chunk CRCs, the rANS residual coder (3).
+// (counts and parameters) with a table of sections (id, length, checked length, CRC32), a
+// CRC32 of all of that, then the section payloads in table order. Reading checks everything
+// against the bytes present and sane limits before anything is allocated from a count.
+// Byte layout: the manual, "Bitstream".
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_STREAM_FORMAT_STREAM_HEADER_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_STREAM_FORMAT_STREAM_HEADER_H
@@ -116,10 +100,23 @@ struct Stream_header
   }
 };
 
-/// Writes the container: header + payloads (given in the order of `header.sections`).
-inline std::vector<std::uint8_t> write_stream(Stream_header& header, const std::vector<const Section_payload*>& payloads)
+/// Sets the length, checked prefix and (if `with_crc`) CRC of each entry of `header.sections`
+/// from its payload (given in the same order).
+inline void set_section_entries(Stream_header& header, const std::vector<const Section_payload*>& payloads, bool with_crc)
 {
   CGAL_precondition(payloads.size() == header.sections.size());
+  for(std::size_t i = 0; i < header.sections.size(); ++i) {
+    Section_entry& s = header.sections[i];
+    s.length = payloads[i]->bytes.size();
+    s.checked = payloads[i]->checked_prefix;
+    CGAL_precondition(s.checked <= s.length);
+    s.crc = with_crc ? crc32(payloads[i]->bytes.data(), std::size_t(s.checked)) : 0u;
+  }
+}
+
+/// The header's body: counts, settings, then one entry per section.
+inline std::vector<std::uint8_t> header_body(const Stream_header& header)
+{
   std::vector<std::uint8_t> body;
   Byte_writer b(body);
   b.write_varint(header.number_of_vertices);
@@ -132,17 +129,23 @@ inline std::vector<std::uint8_t> write_stream(Stream_header& header, const std::
   b.write_u8(header.flags);
   b.write_f64(header.target_bpvf);
   b.write_varint(header.sections.size());
-  for(std::size_t i = 0; i < header.sections.size(); ++i) {
-    Section_entry& s = header.sections[i];
-    s.length = payloads[i]->bytes.size();
-    s.checked = payloads[i]->checked_prefix;
-    CGAL_precondition(s.checked <= s.length);
-    s.crc = crc32(payloads[i]->bytes.data(), std::size_t(s.checked));
+  for(const Section_entry& s : header.sections) {
     b.write_u8(s.id);
     b.write_varint(s.length);
     b.write_varint(s.checked);
     b.write_u32(s.crc);
   }
+  return body;
+}
+
+/// Bytes around the header's body: magic (4), version (2), body length (4), CRC (4).
+constexpr std::size_t header_frame_bytes = 14;
+
+/// Writes the container: header + payloads (given in the order of `header.sections`).
+inline std::vector<std::uint8_t> write_stream(Stream_header& header, const std::vector<const Section_payload*>& payloads)
+{
+  set_section_entries(header, payloads, true);
+  const std::vector<std::uint8_t> body = header_body(header);
   std::vector<std::uint8_t> out;
   Byte_writer w(out);
   w.write_bytes(stream_magic, 4);
@@ -150,6 +153,7 @@ inline std::vector<std::uint8_t> write_stream(Stream_header& header, const std::
   w.write_u32(static_cast<std::uint32_t>(body.size()));
   w.write_bytes(body);
   w.write_u32(crc32(out));
+  CGAL_postcondition(out.size() == header_frame_bytes + body.size());
   header.header_bytes = out.size();
   std::uint64_t offset = out.size();
   for(std::size_t i = 0; i < payloads.size(); ++i) {
@@ -158,6 +162,16 @@ inline std::vector<std::uint8_t> write_stream(Stream_header& header, const std::
     w.write_bytes(payloads[i]->bytes);
   }
   return out;
+}
+
+/// The size in bytes of the stream write_stream() would write (the header's size depends on
+/// the section lengths, which are varints), without computing CRCs or copying payloads.
+inline std::size_t stream_size(Stream_header header, const std::vector<const Section_payload*>& payloads)
+{
+  set_section_entries(header, payloads, false);
+  std::size_t size = header_frame_bytes + header_body(header).size();
+  for(const Section_payload* p : payloads) size += p->bytes.size();
+  return size;
 }
 
 /// Number of bytes of the container before the first payload, or 0 if `size` bytes are not

@@ -1,0 +1,37 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The encoder's settings, as read from its named parameters.
+
+#ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_ENCODER_SETTINGS_H
+#define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_ENCODER_SETTINGS_H
+
+#include <functional>
+
+namespace CGAL {
+namespace Mesh_sequence_compression {
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+struct Encoder_settings
+{
+  unsigned reference_bits = 12;
+  unsigned side_information_bits = 12;
+  double target_bpvf = 6;
+  unsigned threads = 2;
+  double rounding = 0.4; // residual quantizer rounding offset: a small dead zone (see quantize_residual)
+  bool lossless = false;  // lossless float32 residual coder, every frame exact; no rate control
+  std::function<void(const char*, double)> progress;
+
+  void report(const char* stage, double fraction) const
+  {
+    if(progress) progress(stage, fraction);
+  }
+};
+
+} // namespace internal
+/// \endcond
+} // namespace Mesh_sequence_compression
+} // namespace CGAL
+
+#endif // CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_ENCODER_SETTINGS_H

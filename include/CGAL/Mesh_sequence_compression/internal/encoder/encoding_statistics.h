@@ -1,0 +1,79 @@
+// Copyright (c) 2026 Mesh_sequence_compression contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What the encoder reports, and the clock that times its stages.
+
+#ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_ENCODING_STATISTICS_H
+#define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_ENCODING_STATISTICS_H
+
+#include <CGAL/Mesh_sequence_compression/internal/support/stopwatch.h>
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_sequence_compression {
+
+/// \ingroup PkgMeshSequenceCompressionRef
+/// What `Mesh_sequence_encoder::encode()` reports: sizes, rates, the encoder's own measure of
+/// the distortion (exact: it reconstructs what the decoder will), and times.
+struct Mesh_sequence_encoding_statistics
+{
+  /// number of vertices `V`
+  std::size_t number_of_vertices = 0;
+  /// number of frames `F`, frame 0 included
+  std::size_t number_of_frames = 0;
+  /// number of clusters `K`
+  std::size_t number_of_clusters = 0;
+  /// bytes of the whole stream
+  std::size_t bytes = 0;
+  /// bytes per part of the stream, in stream order: `header`, `reference_mesh`, `key_vector`,
+  /// `transforms`, `weights`, `residuals`
+  std::vector<std::pair<std::string, std::size_t> > section_bytes;
+  /// the rate asked for, in bits per vertex per frame
+  double target_bpvf = 0;
+  /// every bit of the stream over `V F`
+  double bpvf = 0;
+  /// the bits of everything but the reference mesh section over `V (F - 1)`
+  double bpvf_without_frame0 = 0;
+  /// the reference mesh section (connectivity and frame 0) in bits per vertex
+  double reference_bits_per_vertex = 0;
+  /// the lowest rate this sequence can be coded at with these settings (all residuals zero)
+  double minimum_bpvf = 0;
+  /// KG error of the decoded sequence against the input, in percent
+  double kg_error = 0;
+  /// RMSE over all vertices and frames of the decoded sequence
+  double rmse = 0;
+  /// the quantizer steps of the x, y and z residual subbands
+  double residual_steps[3] = {0, 0, 0};
+  /// number of complete residual codings the rate control ran
+  std::size_t rate_control_iterations = 0;
+  /// seconds per stage, in order
+  std::vector<std::pair<std::string, double> > seconds;
+  /// seconds in all
+  double total_seconds = 0;
+};/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+/// Records the seconds of each stage into the statistics.
+class Stage_clock
+{
+public:
+  explicit Stage_clock(Mesh_sequence_encoding_statistics& s) : stats_(s) {}
+  void lap(const char* name) { stats_.seconds.emplace_back(name, watch_.lap()); }
+  void stop() { stats_.total_seconds = watch_.elapsed(); }
+
+private:
+  Mesh_sequence_encoding_statistics& stats_;
+  Stopwatch watch_;
+};
+
+} // namespace internal
+/// \endcond
+
+} // namespace Mesh_sequence_compression
+} // namespace CGAL
+
+#endif // CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_ENCODING_STATISTICS_H
