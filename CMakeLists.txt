@@ -37,7 +37,11 @@ target_link_libraries(Mesh_sequence_compression INTERFACE
   CGAL::CGAL CGAL::Eigen3_support Spectra::Spectra)
 target_compile_features(Mesh_sequence_compression INTERFACE cxx_std_17)
 # Bit-exact codec: the encoder's prediction and the decoder's must agree to the last bit,
-# whatever the optimisation level, so no fused multiply-add contraction.
+# whatever the optimisation level, so no fused multiply-add contraction (GCC contracts by
+# default in its GNU modes, Clang within expressions). Lossless streams would otherwise not
+# decode exactly, across builds or machines. INTERFACE on purpose: it applies to every source
+# of a consumer's target; consumers building without CMake pass -ffp-contract=off themselves
+# (README, "Using the library"; manual, Codec chapter).
 target_compile_options(Mesh_sequence_compression INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
 

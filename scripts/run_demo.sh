@@ -8,10 +8,11 @@ bash scripts/install_dependencies.sh
 build=build/demo
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DMSC_BUILD_TESTS=OFF -DMSC_BUILD_BENCHMARKS=OFF > /dev/null
 cmake --build "$build" -j "$(nproc)" --target mesh_sequence_codec make_sample_sequence
-tool="$build/examples/Mesh_sequence_compression"
-"$tool/make_sample_sequence" "$build/sample"
+examples="$build/examples/Mesh_sequence_compression"
+tool="$examples/mesh_sequence_codec/mesh_sequence_codec"
+"$examples/make_sample_sequence" "$build/sample"
 # Compress the sample at 4 bits per vertex per frame, decompress it, and measure the error.
 sample="$build/sample"
-"$tool/mesh_sequence_codec" encode --mesh "$sample/creature.obj" --frames "$sample/creature.pc2" -o "$sample/creature.msc" --bpvf 4
-"$tool/mesh_sequence_codec" decode "$sample/creature.msc" -o "$sample/creature_decoded.pc2"
-"$tool/mesh_sequence_codec" compare --mesh "$sample/creature.obj" --frames "$sample/creature.pc2" --against "$sample/creature_decoded.pc2"
+"$tool" encode --mesh "$sample/creature.obj" --frames "$sample/creature.pc2" -o "$sample/creature.msc" --bpvf 4
+"$tool" decode "$sample/creature.msc" -o "$sample/creature_decoded.pc2"
+"$tool" compare --mesh "$sample/creature.obj" --frames "$sample/creature.pc2" --against "$sample/creature_decoded.pc2"

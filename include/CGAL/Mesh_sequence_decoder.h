@@ -81,6 +81,9 @@ public:
     read_header();
   }
 
+  /// returns the format version of the stream; the constructor opens only streams of the version
+  /// this decoder reads, so it is that version.
+  unsigned format_version() const { return Mesh_sequence_compression::internal::stream_format_version; }
   /// returns the number of vertices `V`.
   std::size_t number_of_vertices() const { return std::size_t(header_.number_of_vertices); }
   /// returns the number of frames `F`.

@@ -23,6 +23,7 @@ inline int run_info(int argc, char** argv)
     const CGAL::Mesh_sequence_decoder d = open_compressed(input);
     json out;
     out["input"] = input;
+    out["format_version"] = d.format_version();
     out["bytes"] = d.size_in_bytes();
     out["vertices"] = d.number_of_vertices();
     out["frames"] = d.number_of_frames();
@@ -40,7 +41,8 @@ inline int run_info(int argc, char** argv)
     if(as_json) {
       std::cout << out.dump() << std::endl;
     } else {
-      std::cout << input << ": " << d.size_in_bytes() << " bytes, " << d.bpvf() << " bpvf\n"
+      std::cout << input << ": " << d.size_in_bytes() << " bytes, " << d.bpvf() << " bpvf, format version "
+                << d.format_version() << "\n"
                 << "  " << d.number_of_vertices() << " vertices, " << d.number_of_triangles() << " triangles, "
                 << d.number_of_frames() << " frames, " << d.number_of_clusters() << " clusters\n"
                 << "  quantization: reference " << d.reference_quantization_bits() << " bits, side information "

@@ -4,13 +4,13 @@
 // mesh_sequence_codec: the package's functions from the shell, one sub-command each.
 //   mesh_sequence_codec <command> --help   for a command's options.
 
-#include "mesh_sequence_codec/compare.h"
-#include "mesh_sequence_codec/decode.h"
-#include "mesh_sequence_codec/encode.h"
-#include "mesh_sequence_codec/info.h"
-#include "mesh_sequence_codec/segment.h"
-#include "mesh_sequence_codec/spectrum.h"
-#include "mesh_sequence_codec/stats.h"
+#include "compare.h"
+#include "decode.h"
+#include "encode.h"
+#include "info.h"
+#include "segment.h"
+#include "spectrum.h"
+#include "stats.h"
 
 #include <cstring>
 #include <iostream>

@@ -1,0 +1,21 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# mesh_sequence_codec: the package's functions from the shell, one header per sub-command.
+# Built from the examples folder, or on its own against an installed package.
+cmake_minimum_required(VERSION 3.14)
+project(Mesh_sequence_compression_Codec_tool LANGUAGES CXX)
+
+if(NOT TARGET CGAL::Mesh_sequence_compression)
+  find_package(Mesh_sequence_compression 0.1 REQUIRED)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+endif()
+
+find_package(CLI11 CONFIG QUIET)
+find_package(nlohmann_json 3.2 QUIET)
+if(NOT TARGET CLI11::CLI11 OR NOT TARGET nlohmann_json::nlohmann_json)
+  message(STATUS "mesh_sequence_codec: CLI11 or nlohmann_json not found (libcli11-dev, nlohmann-json3-dev), the command-line tool is skipped")
+  return()
+endif()
+add_executable(mesh_sequence_codec mesh_sequence_codec.cpp)
+target_link_libraries(mesh_sequence_codec PRIVATE CGAL::Mesh_sequence_compression CLI11::CLI11 nlohmann_json::nlohmann_json)
