@@ -1,16 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # mesh_sequence_codec: the package's functions from the shell, one header per sub-command.
-# Built from the examples folder, or on its own against an installed package.
-cmake_minimum_required(VERSION 3.14)
-project(Mesh_sequence_compression_Codec_tool LANGUAGES CXX)
-
-if(NOT TARGET CGAL::Mesh_sequence_compression)
-  find_package(Mesh_sequence_compression 0.1 REQUIRED)
-  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-  endif()
-endif()
-
+# Part of the examples folder (which finds the package when built on its own).
 find_package(CLI11 CONFIG QUIET)
 find_package(nlohmann_json 3.2 QUIET)
 if(NOT TARGET CLI11::CLI11 OR NOT TARGET nlohmann_json::nlohmann_json)
