@@ -27,6 +27,7 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)
 find_package(Spectra 1.0 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(Mesh_sequence_compression INTERFACE)
 add_library(CGAL::Mesh_sequence_compression ALIAS Mesh_sequence_compression)
@@ -34,10 +35,14 @@ target_include_directories(Mesh_sequence_compression INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(Mesh_sequence_compression INTERFACE
-  CGAL::CGAL CGAL::Eigen3_support Spectra::Spectra)
+  CGAL::CGAL CGAL::Eigen3_support Spectra::Spectra Threads::Threads)
 target_compile_features(Mesh_sequence_compression INTERFACE cxx_std_17)
 # Bit-exact codec: the encoder's prediction and the decoder's must agree to the last bit,
-# whatever the optimisation level, so no fused multiply-add contraction.
+# whatever the optimisation level, so no fused multiply-add contraction (GCC contracts by
+# default in its GNU modes, Clang within expressions). Lossless streams would otherwise not
+# decode exactly, across builds or machines. INTERFACE on purpose: it applies to every source
+# of a consumer's target; consumers building without CMake pass -ffp-contract=off themselves
+# (README, "Using the library"; manual, Codec chapter).
 target_compile_options(Mesh_sequence_compression INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
 

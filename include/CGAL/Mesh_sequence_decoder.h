@@ -103,6 +103,8 @@ public:
     return *this;
   }
 
+  /// returns the format version of the stream (the constructor refuses versions this decoder does not read).
+  unsigned format_version() const { return header_.format_version; }
   /// returns the number of vertices `V`.
   std::size_t number_of_vertices() const { return std::size_t(header_.number_of_vertices); }
   /// returns the number of frames `F`.

@@ -80,6 +80,7 @@ struct Section_entry
 
 struct Stream_header
 {
+  std::uint16_t format_version = stream_format_version;
   std::uint64_t number_of_vertices = 0;
   std::uint64_t number_of_frames = 0;
   std::uint64_t number_of_triangles = 0;
@@ -214,6 +215,7 @@ inline Stream_header read_stream_header(const std::uint8_t* data, std::size_t si
     throw Corrupted_stream_error(who + ": header CRC mismatch (the header is corrupted)");
 
   Stream_header h;
+  h.format_version = version;
   h.header_bytes = 14 + body_size;
   Byte_reader b(body, body_size, who + " header");
   h.number_of_vertices = b.read_count(max_stream_vertices, "number of vertices");
