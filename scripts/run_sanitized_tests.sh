@@ -3,8 +3,8 @@
 # Hostile-input checks:
 #  1. builds the test suite (and the tools its command-line tests run) with AddressSanitizer
 #     and UndefinedBehaviorSanitizer (MSC_SANITIZE=ON; clang++, else g++) and runs it through
-#     CTest (the documentation and install tests are left to run_tests.sh: no code of ours
-#     runs in them);
+#     CTest (the documentation, install and decoder-dependency tests are left to
+#     run_tests.sh: no code of ours runs in them);
 #  2. builds the decoder fuzzer (MSC_FUZZ=ON, clang++ and libFuzzer), writes its seed corpus
 #     (valid streams of the shipped sample), replays the seeds and the stored reproducers,
 #     and fuzzes for MSC_FUZZ_SECONDS seconds (default 60); any finding fails the script and
@@ -39,7 +39,7 @@ cmake --build "$asan_build" -j "$jobs"
 # halt_on_error: the first report fails its test; detect_leaks: leaks are findings too.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-ctest --test-dir "$asan_build" --output-on-failure -j "$jobs" -E '^(doc_no_warnings|install_and_consume)$'
+ctest --test-dir "$asan_build" --output-on-failure -j "$jobs" -E '^(doc_no_warnings|install_and_consume|decoder_needs_no_encoder)$'
 fi
 [ "$step" = tests ] && exit 0
 

@@ -7,10 +7,11 @@ foreach(flags CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO CMAKE_CXX_F
   string(REPLACE "-DNDEBUG" "" ${flags} "${${flags}}")
 endforeach()
 
-# msc_add_test(NAME [LIBS ...]): one executable NAME from NAME.cpp, registered twice in CTest:
-# NAME (cases that need nothing) and NAME_shared_data (cases on ../shared/data, skipped when absent).
+# msc_add_test(NAME [NO_DATA] [LIBS ...]): one executable NAME from NAME.cpp, registered twice in
+# CTest: NAME (cases that need nothing) and NAME_shared_data (cases on ../shared/data, skipped
+# when absent); NO_DATA: the program has no such cases, only NAME is registered.
 function(msc_add_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_DATA" "" "LIBS" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Mesh_sequence_compression ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
@@ -18,11 +19,15 @@ function(msc_add_test name)
   target_compile_definitions(${name} PRIVATE MSC_DATA_DIR="${MSC_DATA_DIR}"
                                              MSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}/../..")
   add_test(NAME ${name} COMMAND ${name})
-  add_test(NAME ${name}_shared_data COMMAND ${name} --data)
-  set_tests_properties(${name}_shared_data PROPERTIES SKIP_RETURN_CODE 77)
+  if(NOT ARG_NO_DATA)
+    add_test(NAME ${name}_shared_data COMMAND ${name} --data)
+    set_tests_properties(${name}_shared_data PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
 endfunction()
 
-msc_add_test(test_foundation)
+# One program per pipeline stage (internal/<stage>/), then the public API and tools.
+msc_add_test(test_mesh_sequence NO_DATA)
+msc_add_test(test_metrics)
 msc_add_test(test_io)
 
 # The installed package works for another project through find_package.
@@ -31,8 +36,27 @@ add_test(NAME install_and_consume
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run_install_test.cmake)
-msc_add_test(test_entropy_coding)
+msc_add_test(test_entropy_coding NO_DATA)
+msc_add_test(test_stream_format NO_DATA)
+msc_add_test(test_reference_frame)
+msc_add_test(test_motion_model NO_DATA)
+msc_add_test(test_residual_coding NO_DATA)
+msc_add_test(test_rate_control NO_DATA)
 msc_add_test(test_diffusion_distance)
+
+# A decoder-only program pulls in nothing of the encoder side: checked on the compiler's
+# dependency listing of a file that includes only <CGAL/Mesh_sequence_decoder.h> (the target,
+# never built, only gives the include folders and definitions of the package).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_library(msc_decoder_only_probe OBJECT EXCLUDE_FROM_ALL decoder_only/decoder_only.cpp)
+  target_link_libraries(msc_decoder_only_probe PRIVATE CGAL::Mesh_sequence_compression)
+  add_test(NAME decoder_needs_no_encoder
+           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+                   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/decoder_only/decoder_only.cpp
+                   "-DINCLUDES=$<JOIN:$<TARGET_PROPERTY:msc_decoder_only_probe,INCLUDE_DIRECTORIES>,|>"
+                   "-DDEFINITIONS=$<JOIN:$<TARGET_PROPERTY:msc_decoder_only_probe,COMPILE_DEFINITIONS>,|>"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/decoder_only/check_decoder_dependencies.cmake)
+endif()
 msc_add_test(test_segmentation)
 
 # The command-line tool, end to end on the shipped sample.
