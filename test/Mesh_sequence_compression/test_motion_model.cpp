@@ -91,6 +91,17 @@ MI::Motion_model decoder_model(const MI::Motion_model& m)
   return d;
 }
 
+// Codes and decodes the weights of `m`: the same flags, integers and dequantized weights.
+std::vector<std::uint8_t> check_weights_round_trip(const MI::Motion_model& m, const MI::Vertex_adjacency& adj)
+{
+  const std::vector<std::uint8_t> bytes = MI::encode_weights(m, adj);
+  MI::Motion_model d = decoder_model(m);
+  MI::decode_weights(d, adj, bytes.data(), bytes.size());
+  MSC_CHECK(d.has_weights == m.has_weights && d.q_weights == m.q_weights && d.weight_offset == m.weight_offset);
+  MSC_CHECK(d.weights == m.weights);
+  return bytes;
+}
+
 std::int32_t random_entry(std::size_t i, std::size_t k, int e)
 {
   return std::int32_t((i * 7919 + k * 104729 + std::size_t(e) * 1299709) % 201) - 100;
@@ -371,13 +382,7 @@ MSC_TEST_CASE("motion_model/weights_fit_and_round_trip")
       }
     MSC_CHECK(e1 < 1e-4 * e0);
   }
-  // Coded and decoded: the same flags, integers and dequantized weights.
-  const MI::Vertex_adjacency adj = g.adjacency();
-  const std::vector<std::uint8_t> bytes = MI::encode_weights(m, adj);
-  MI::Motion_model d = decoder_model(m);
-  MI::decode_weights(d, adj, bytes.data(), bytes.size());
-  MSC_CHECK(d.has_weights == m.has_weights && d.q_weights == m.q_weights && d.weight_offset == m.weight_offset);
-  MSC_CHECK(d.weights == m.weights);
+  check_weights_round_trip(m, g.adjacency());
 }
 
 MSC_TEST_CASE("motion_model/weights_round_trip_extremes")
@@ -401,11 +406,7 @@ MSC_TEST_CASE("motion_model/weights_round_trip_extremes")
   m.q_weights.back() = 1 << 24;
   m.dequantize_weights();
   const MI::Vertex_adjacency adj = g.adjacency();
-  const std::vector<std::uint8_t> bytes = MI::encode_weights(m, adj);
-  MI::Motion_model d = decoder_model(m);
-  MI::decode_weights(d, adj, bytes.data(), bytes.size());
-  MSC_CHECK(d.has_weights == m.has_weights && d.q_weights == m.q_weights && d.weight_offset == m.weight_offset);
-  MSC_CHECK(d.weights == m.weights);
+  const std::vector<std::uint8_t> bytes = check_weights_round_trip(m, adj);
   MI::Motion_model t = decoder_model(m);
   MSC_CHECK_THROWS(MI::decode_weights(t, adj, bytes.data(), bytes.size() / 2), MSC::Corrupted_stream_error, "weights");
 }
