@@ -25,7 +25,8 @@ function(msc_add_test name)
   endif()
 endfunction()
 
-# One program per pipeline stage (internal/<stage>/), then the public API and tools.
+# One program per part: the input side (sequence, metrics, I/O), each pipeline stage
+# (internal/<stage>/: test_<stage>), the codec as a whole, the baselines.
 msc_add_test(test_mesh_sequence NO_DATA)
 msc_add_test(test_metrics)
 msc_add_test(test_io)
@@ -39,10 +40,11 @@ add_test(NAME install_and_consume
 msc_add_test(test_entropy_coding NO_DATA)
 msc_add_test(test_stream_format NO_DATA)
 msc_add_test(test_reference_frame)
+msc_add_test(test_diffusion_distance)
+msc_add_test(test_segmentation)
 msc_add_test(test_motion_model NO_DATA)
 msc_add_test(test_residual_coding NO_DATA)
 msc_add_test(test_rate_control NO_DATA)
-msc_add_test(test_diffusion_distance)
 
 # A decoder-only program pulls in nothing of the encoder side: checked on the compiler's
 # dependency listing of a file that includes only <CGAL/Mesh_sequence_decoder.h> (the target,
@@ -57,7 +59,6 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
                    "-DDEFINITIONS=$<JOIN:$<TARGET_PROPERTY:msc_decoder_only_probe,COMPILE_DEFINITIONS>,|>"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/decoder_only/check_decoder_dependencies.cmake)
 endif()
-msc_add_test(test_segmentation)
 
 # The command-line tool, end to end on the shipped sample.
 if(TARGET mesh_sequence_codec AND TARGET make_sample_sequence)
