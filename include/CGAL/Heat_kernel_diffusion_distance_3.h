@@ -11,7 +11,7 @@
 #include <CGAL/Mesh_sequence_compression/parameters.h>
 #include <CGAL/Mesh_sequence_compression/internal/spectral/laplace_beltrami.h>
 #include <CGAL/Mesh_sequence_compression/internal/spectral/laplace_beltrami_spectrum.h>
-#include <CGAL/Mesh_sequence_compression/internal/mesh/vertex_components.h>
+#include <CGAL/Mesh_sequence_compression/internal/mesh/indexed_mesh.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Kernel_traits.h>
@@ -30,6 +30,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -147,71 +148,48 @@ public:
   template <typename NamedParameters = parameters::Default_named_parameters>
   explicit Heat_kernel_diffusion_distance_3(const TriangleMesh& tm,
                                             const NamedParameters& np = parameters::default_values())
-    : m_vim(get_initialized_vertex_index_map(tm, np))
+  {
+    const std::size_t requested = requested_eigenpairs(np);
+    m_mesh = make_indexed_mesh(tm, np, "Heat_kernel_diffusion_distance_3", false);
+    initialize(np, requested);
+  }
+
+  /// \cond SKIP_IN_MANUAL
+  /// the index-based copy of the mesh the eigenpairs are computed on
+  typedef Mesh_sequence_compression::internal::Indexed_triangle_mesh<vertex_descriptor, typename Geom_traits::Point_3,
+                                                                     Vertex_index_map> Indexed_mesh;
+
+  /// builds the indexed mesh of `tm` as the constructor does (`who` prefixes the messages);
+  /// `with_adjacency` adds the adjacency rows the segmentation uses
+  template <typename NamedParameters>
+  static std::shared_ptr<const Indexed_mesh> make_indexed_mesh(const TriangleMesh& tm, const NamedParameters& np,
+                                                              const std::string& who, bool with_adjacency)
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;
-    namespace msc_np = Mesh_sequence_compression::internal_np;
-    typedef Mesh_sequence_compression::Invalid_input_error Invalid_input_error;
-
     const Vertex_point_map vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                                   get_const_property_map(vertex_point, tm));
     const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, internal_np::geom_traits));
-    const auto requested = choose_parameter(get_parameter(np, msc_np::number_of_eigenpairs), 100u);
-    if(!(requested >= 1))
-      throw Invalid_input_error("Heat_kernel_diffusion_distance_3: number_of_eigenpairs must be at least 1");
-
-    const std::size_t nv = static_cast<std::size_t>(num_vertices(tm));
-    if(nv == 0)
-      throw Invalid_input_error("Heat_kernel_diffusion_distance_3: the mesh has no vertex");
-    if(!CGAL::is_triangle_mesh(tm))
-      throw Invalid_input_error("Heat_kernel_diffusion_distance_3: the mesh is not a triangle mesh "
-                                "(a face has other than 3 vertices); triangulate it first");
-
-    // vertices and points by index
-    m_vertices.resize(nv);
-    std::vector<char> seen(nv, 0);
-    std::vector<typename Geom_traits::Point_3> points(nv);
-    typename Geom_traits::Compute_x_3 x = gt.compute_x_3_object();
-    typename Geom_traits::Compute_y_3 y = gt.compute_y_3_object();
-    typename Geom_traits::Compute_z_3 z = gt.compute_z_3_object();
-    for(vertex_descriptor v : vertices(tm))
-    {
-      const std::size_t i = static_cast<std::size_t>(get(m_vim, v));
-      if(i >= nv || seen[i])
-        throw Invalid_input_error("Heat_kernel_diffusion_distance_3: the vertex index map is not a bijection onto [0, "
-                                  + std::to_string(nv) + ")");
-      seen[i] = 1;
-      m_vertices[i] = v;
-      points[i] = get(vpm, v);
-      if(!std::isfinite(CGAL::to_double(x(points[i]))) || !std::isfinite(CGAL::to_double(y(points[i])))
-         || !std::isfinite(CGAL::to_double(z(points[i]))))
-        throw Invalid_input_error("Heat_kernel_diffusion_distance_3: vertex " + std::to_string(i)
-                                  + " has a non-finite coordinate");
-    }
-
-    std::vector<std::array<std::size_t, 3> > triangles;
-    triangles.reserve(static_cast<std::size_t>(num_faces(tm)));
-    for(typename boost::graph_traits<TriangleMesh>::face_descriptor f : faces(tm))
-    {
-      std::array<std::size_t, 3> t;
-      int k = 0;
-      for(vertex_descriptor v : vertices_around_face(halfedge(f, tm), tm))
-        t[static_cast<std::size_t>(k++)] = static_cast<std::size_t>(get(m_vim, v));
-      triangles.push_back(t);
-    }
-
-    initialize(points, triangles, gt, static_cast<std::size_t>(requested));
-
-    if(parameters::is_default_parameter<NamedParameters, msc_np::diffusion_time_t>::value)
-      m_time = default_diffusion_time();
-    else
-      set_diffusion_time(static_cast<double>(choose_parameter(get_parameter(np, msc_np::diffusion_time), 0.)));
-    update_eccentricities();
+    auto mesh = std::make_shared<Indexed_mesh>(get_initialized_vertex_index_map(tm, np));
+    Mesh_sequence_compression::internal::build_indexed_mesh(tm, vpm, gt, who, with_adjacency, *mesh);
+    return mesh;
   }
 
+  /// computes the eigenpairs of an indexed mesh (from `make_indexed_mesh()`), which the object
+  /// shares; the named parameters are those of the other constructor (the maps are not used)
+  template <typename NamedParameters>
+  Heat_kernel_diffusion_distance_3(std::shared_ptr<const Indexed_mesh> mesh, const NamedParameters& np)
+    : m_mesh(std::move(mesh))
+  {
+    initialize(np, requested_eigenpairs(np));
+  }
+
+  /// the indexed mesh
+  const Indexed_mesh& indexed_mesh() const { return *m_mesh; }
+  /// \endcond
+
   /// number of vertices of the mesh
-  std::size_t number_of_vertices() const { return m_vertices.size(); }
+  std::size_t number_of_vertices() const { return m_mesh->number_of_vertices(); }
   /// number \f$N\f$ of eigenpairs actually computed (after any raise or reduction)
   std::size_t number_of_eigenpairs() const { return m_spectrum.eigenvalues.size(); }
   /// the \f$N\f$ eigenvalues in ascending order; one exact 0 per connected component
@@ -245,9 +223,9 @@ public:
   }
 
   /// the index of `v` (its row in `eigenvectors()`)
-  std::size_t vertex_index(vertex_descriptor v) const { return static_cast<std::size_t>(get(m_vim, v)); }
+  std::size_t vertex_index(vertex_descriptor v) const { return m_mesh->index(v); }
   /// the vertex of index `i`
-  vertex_descriptor vertex(std::size_t i) const { return m_vertices[i]; }
+  vertex_descriptor vertex(std::size_t i) const { return m_mesh->vertices[i]; }
   /// the lumped mass (area) of each vertex, by vertex index
   const std::vector<double>& vertex_areas() const { return m_spectrum.vertex_mass; }
   /// the total area (the sum of `vertex_areas()`)
@@ -260,7 +238,7 @@ public:
   /// number of (face-)connected components
   std::size_t number_of_connected_components() const { return m_spectrum.component_area.size(); }
   /// the component of the vertex of index `vertex_index`, in [0, number_of_connected_components())
-  std::size_t connected_component(std::size_t vertex_index) const { return m_component[vertex_index]; }
+  std::size_t connected_component(std::size_t vertex_index) const { return m_mesh->component[vertex_index]; }
   /// the area of component `c`
   double component_area(std::size_t c) const { return m_spectrum.component_area[c]; }
   /// number of triangles whose cotangents were bounded by the area floor
@@ -283,7 +261,7 @@ public:
   /// \f$d_t^2(u,v)\f$ between the vertices of indices `u` and `v`; \f$+\infty\f$ across components
   double squared_distance(std::size_t u, std::size_t v) const
   {
-    if(m_component[u] != m_component[v])
+    if(m_mesh->component[u] != m_mesh->component[v])
       return std::numeric_limits<double>::infinity();
     const Eigen::MatrixXd& phi = m_spectrum.eigenvectors;
     double d = 0.;
@@ -304,7 +282,7 @@ public:
     CGAL_precondition(source < number_of_vertices());
     const Eigen::MatrixXd& phi = m_spectrum.eigenvectors;
     const Eigen::Index s = static_cast<Eigen::Index>(source);
-    const std::size_t c = m_component[source];
+    const std::size_t c = m_mesh->component[source];
     Eigen::VectorXd d = Eigen::VectorXd::Zero(phi.rows());
     for(Eigen::Index i = 0; i < phi.cols(); ++i)
     {
@@ -313,7 +291,7 @@ public:
     }
     out.resize(number_of_vertices());
     for(std::size_t v = 0; v < out.size(); ++v)
-      out[v] = (m_component[v] == c) ? d[static_cast<Eigen::Index>(v)] : std::numeric_limits<double>::infinity();
+      out[v] = (m_mesh->component[v] == c) ? d[static_cast<Eigen::Index>(v)] : std::numeric_limits<double>::infinity();
   }
 
   /// writes \f$d_t^2\f$ from `source` to every vertex `v` into `vdm`
@@ -324,7 +302,7 @@ public:
     std::vector<double> d;
     squared_distances_from(vertex_index(source), d);
     for(std::size_t i = 0; i < d.size(); ++i)
-      put(vdm, m_vertices[i], d[i]);
+      put(vdm, m_mesh->vertices[i], d[i]);
   }
 
   /// the diffusion eccentricity \f$E_t\f$ of every vertex, by vertex index
@@ -335,19 +313,36 @@ public:
   void diffusion_eccentricities(VertexScalarMap m) const
   {
     for(std::size_t i = 0; i < m_eccentricities.size(); ++i)
-      put(m, m_vertices[i], m_eccentricities[i]);
+      put(m, m_mesh->vertices[i], m_eccentricities[i]);
   }
 
 private:
-  void initialize(const std::vector<typename Geom_traits::Point_3>& points,
-                  const std::vector<std::array<std::size_t, 3> >& triangles,
-                  const Geom_traits& gt, std::size_t requested)
+  template <typename NamedParameters>
+  static std::size_t requested_eigenpairs(const NamedParameters& np)
+  {
+    const auto requested = parameters::choose_parameter(
+      parameters::get_parameter(np, Mesh_sequence_compression::internal_np::number_of_eigenpairs), 100u);
+    if(!(requested >= 1))
+      throw Mesh_sequence_compression::Invalid_input_error(
+        "Heat_kernel_diffusion_distance_3: number_of_eigenpairs must be at least 1");
+    return static_cast<std::size_t>(requested);
+  }
+
+  template <typename NamedParameters>
+  void initialize(const NamedParameters& np, std::size_t requested)
   {
     namespace msci = Mesh_sequence_compression::internal;
-    msci::Laplace_beltrami_matrices lb = msci::assemble_laplace_beltrami(points, triangles, gt);
+    namespace msc_np = Mesh_sequence_compression::internal_np;
+    const Geom_traits gt = parameters::choose_parameter<Geom_traits>(parameters::get_parameter(np, internal_np::geom_traits));
+    msci::Laplace_beltrami_matrices lb = msci::assemble_laplace_beltrami(m_mesh->kernel_points, m_mesh->triangles, gt);
     m_floored = lb.number_of_floored_triangles;
-    const std::size_t nc = msci::vertex_connected_components(points.size(), triangles, m_component);
-    m_spectrum = msci::compute_laplace_beltrami_spectrum(lb.stiffness, lb.mass, m_component, nc, requested);
+    m_spectrum = msci::compute_laplace_beltrami_spectrum(lb.stiffness, lb.mass, m_mesh->component,
+                                                         m_mesh->number_of_components, requested);
+    if(parameters::is_default_parameter<NamedParameters, msc_np::diffusion_time_t>::value)
+      m_time = default_diffusion_time();
+    else
+      set_diffusion_time(static_cast<double>(parameters::choose_parameter(parameters::get_parameter(np, msc_np::diffusion_time), 0.)));
+    update_eccentricities();
   }
 
   void update_eccentricities()
@@ -367,7 +362,7 @@ private:
       const double w = m_weights[i], inv_area = 1. / m_spectrum.component_area[c];
       const Eigen::Index col = static_cast<Eigen::Index>(i);
       for(std::size_t v = 0; v < m_eccentricities.size(); ++v)
-        if(m_component[v] == c)
+        if(m_mesh->component[v] == c)
         {
           const double p = phi(static_cast<Eigen::Index>(v), col);
           m_eccentricities[v] += w * (p * p + inv_area);
@@ -375,9 +370,7 @@ private:
     }
   }
 
-  Vertex_index_map m_vim;
-  std::vector<vertex_descriptor> m_vertices;
-  std::vector<std::size_t> m_component;
+  std::shared_ptr<const Indexed_mesh> m_mesh; // shared with the segmentation
   Mesh_sequence_compression::internal::Laplace_beltrami_spectrum m_spectrum;
   std::vector<double> m_weights; // e^{-2 lambda_i t}, 0 for the constant modes
   std::vector<double> m_eccentricities;

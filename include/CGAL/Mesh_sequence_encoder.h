@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <functional>
 #include <iterator>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <thread>
@@ -41,15 +42,14 @@ struct Is_point_range_range<T, std::void_t<decltype(std::begin(*std::begin(std::
   : std::true_type {};
 
 // The segmentation the encoder runs when the caller gives no vertex_cluster_map: the
-// Reeb-graph segmentation of the package, with the animation for its motion-aware refinement.
-template <typename TriangleMesh, typename NamedParameters>
-std::vector<std::uint32_t> segment_for_encoding(const TriangleMesh& tm, const Mesh_sequence& frames,
-                                                const NamedParameters& np)
+// Reeb-graph segmentation of the package on the encoder's own copy of the reference mesh,
+// with the animation for its motion-aware refinement.
+template <typename TriangleMesh, typename IndexedMesh, typename NamedParameters>
+std::vector<std::uint32_t> segment_for_encoding(const std::shared_ptr<const IndexedMesh>& mesh,
+                                                const Mesh_sequence& frames, const NamedParameters& np)
 {
-  auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  std::vector<std::size_t> labels(num_vertices(tm), 0);
-  CGAL::segment_by_reeb_graph(tm, boost::make_iterator_property_map(labels.begin(), vim),
-                              parameters::animation_frames(&frames, np));
+  const CGAL::Reeb_graph_segmentation<TriangleMesh> segmentation(mesh, parameters::animation_frames(&frames, np));
+  const std::vector<std::size_t>& labels = segmentation.cluster_of_vertex();
   return std::vector<std::uint32_t>(labels.begin(), labels.end());
 }
 
@@ -84,9 +84,10 @@ public:
   /// the vertex descriptor of the mesh
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
 
-  /// creates an encoder for sequences with the connectivity of `tm`. `tm` must outlive the
-  /// encoder when no `vertex_cluster_map` is given (the segmentation runs at `encode()`, when
-  /// the frames are known).
+  /// creates an encoder for sequences with the connectivity of `tm`. The encoder keeps what it
+  /// needs by value (when no `vertex_cluster_map` is given, an indexed copy of `tm` with its
+  /// points, segmented at `encode()` when the frames are known): `tm` may be destroyed after
+  /// the construction.
   ///
   /// \tparam NamedParameters a sequence of named parameters
   /// \param tm the reference mesh
@@ -136,6 +137,30 @@ public:
   ///   \cgalParamNBegin{diffusion_time}
   ///     \cgalParamDescription{passed to the segmentation (diffusion distance)}
   ///     \cgalParamDefault{that of `CGAL::Heat_kernel_diffusion_distance_3`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{feature_prominence}
+  ///     \cgalParamDescription{passed to the segmentation}
+  ///     \cgalParamDefault{that of `CGAL::Reeb_graph_segmentation`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_intervals}
+  ///     \cgalParamDescription{passed to the segmentation}
+  ///     \cgalParamDefault{that of `CGAL::Reeb_graph_segmentation`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_refinement_steps}
+  ///     \cgalParamDescription{passed to the segmentation}
+  ///     \cgalParamDefault{that of `CGAL::Reeb_graph_segmentation`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{concavity_smoothing}
+  ///     \cgalParamDescription{passed to the segmentation}
+  ///     \cgalParamDefault{that of `CGAL::Reeb_graph_segmentation`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{max_motion_iterations}
+  ///     \cgalParamDescription{passed to the segmentation}
+  ///     \cgalParamDefault{that of `CGAL::Reeb_graph_segmentation`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{refine_boundaries}
+  ///     \cgalParamDescription{passed to the segmentation}
+  ///     \cgalParamDefault{that of `CGAL::Reeb_graph_segmentation`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{progress_callback}
   ///     \cgalParamDescription{called as `callback(stage, fraction)` as the encoding proceeds}
@@ -200,14 +225,16 @@ public:
       }
       K_ = K;
     } else {
-      const unsigned K = unsigned(choose_parameter(get_parameter(np, MSC::internal_np::number_of_clusters), 30u));
+      const unsigned K = unsigned(choose_parameter(get_parameter(np, MSC::internal_np::number_of_clusters),
+                                                   MSC::internal::Segmentation_defaults::number_of_clusters));
       if(K == 0 || K > MSC::internal::max_stream_clusters || K > V_)
         throw MSC::Invalid_input_error("Mesh_sequence_encoder: the number of clusters must be in [1, min(4096, V)], got "
                                        + std::to_string(K));
-      const TriangleMesh* mesh = &tm;
+      // the segmentation's copy of the mesh, kept by value (shared by copies of the encoder)
+      typedef typename MSC::internal::Diffusion_distance_for<TriangleMesh, NamedParameters>::type Diffusion_distance;
+      const auto mesh = Diffusion_distance::make_indexed_mesh(tm, np, "Mesh_sequence_encoder", true);
       segment_ = [mesh, np, K](const MSC::Mesh_sequence& frames) {
-        return MSC::internal::segment_for_encoding(
-          *mesh, frames, MSC::parameters::number_of_clusters(K, np));
+        return MSC::internal::segment_for_encoding<TriangleMesh>(mesh, frames, MSC::parameters::number_of_clusters(K, np));
       };
     }
   }

@@ -19,7 +19,7 @@
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/principal_curvatures.h>
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/reeb_graph_construction.h>
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/feature_points.h>
-#include <CGAL/Mesh_sequence_compression/internal/mesh/segmentation_mesh.h>
+#include <CGAL/Mesh_sequence_compression/internal/segmentation/segmentation_defaults.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -30,6 +30,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,14 +44,12 @@ inline const Mesh_sequence* animation_frames_pointer(const Mesh_sequence& s) { r
 inline const Mesh_sequence* animation_frames_pointer(const Mesh_sequence* s) { return s; }
 inline const Mesh_sequence* animation_frames_pointer(CGAL::internal_np::Param_not_found) { return nullptr; }
 
-// The segmentation's own default number of eigenpairs (the diffusion distance's is 100):
-// mu is a sum of a few smooth distance fields, for which 50 eigenpairs already resolve
-// every limb, at half the eigensolver time.
+// The segmentation's own default number of eigenpairs (the diffusion distance's is 100).
 template <typename NamedParameters>
 auto with_segmentation_eigenpairs(const NamedParameters& np)
 {
   if constexpr(CGAL::parameters::is_default_parameter<NamedParameters, internal_np::number_of_eigenpairs_t>::value)
-    return parameters::number_of_eigenpairs(50u, np);
+    return parameters::number_of_eigenpairs(Segmentation_defaults::number_of_eigenpairs, np);
   else
     return np;
 }
@@ -81,13 +80,13 @@ private:
 ///
 /// 1. **Feature points** at the extremities: the maxima of the diffusion eccentricity
 ///    \f$E_t\f$ (`Heat_kernel_diffusion_distance_3`) whose topological persistence is at
-///    least `Options::feature_prominence` times the range of \f$E_t\f$ over their
+///    least `feature_prominence` times the range of \f$E_t\f$ over their
 ///    component; the highest maximum of every component always counts.
 /// 2. **Scalar function** (eq. 1): \f$\mu(v) = \frac{1}{A_c}\sum_{p \in F_c} d_t^2(v,p)\,a_p\f$,
 ///    \f$F_c\f$ the feature points of \f$v\f$'s component \f$c\f$, \f$A_c\f$ its area,
 ///    \f$a_p\f$ the vertex area (on a one-component mesh, \f$A_c\f$ is area(M) of the paper).
 /// 3. **Reeb graph**: the range of \f$\mu\f$ of each component is cut into
-///    `Options::intervals` equal intervals; the connected components of the preimage of each
+///    `number_of_intervals` equal intervals; the connected components of the preimage of each
 ///    (of the piecewise-linear \f$\mu\f$, so thin intervals are counted right) are counted;
 ///    adjacent intervals with the same count are merged, and the merged interval recounted,
 ///    until no two adjacent intervals have the same count; the components of the final
@@ -95,8 +94,8 @@ private:
 /// 4. **Boundary refinement** (eq. 2): each node boundary, the level set \f$\mu = \mu_c\f$,
 ///    moves to the nearby level \f$\mu'\f$ of least concavity energy: the mean along the
 ///    level curve of \f$K_{min}\f$ (CGAL's `Monge_via_jet_fitting`, negative in concave
-///    folds) smoothed by a Gaussian of `Options::sigma` in normalised arc length. The search
-///    descends from \f$\mu_c\f$ over `Options::steps` levels on each side, within half the
+///    folds) smoothed by a Gaussian of `concavity_smoothing` in normalised arc length. The search
+///    descends from \f$\mu_c\f$ over `number_of_refinement_steps` levels on each side, within half the
 ///    narrower node's interval; each step is an iteration.
 /// 5. **K clusters**: the labelling is split into connected clusters; clusters under
 ///    \f$1/(4K)\f$ of the mean component area (topological noise of thin intervals) are
@@ -109,7 +108,8 @@ private:
 ///    exactly \f$\max(K, C)\f$ clusters, \f$C\f$ the number of components.
 /// 6. **Motion-aware refinement** (only when `animation_frames` are given): boundary
 ///    vertices move to the adjacent cluster whose least-squares affine motion (eq. 3)
-///    predicts them best, keeping clusters connected, until no vertex moves; this never
+///    predicts them best, keeping clusters connected, until no vertex moves (at most
+///    `max_motion_iterations` sweeps); this never
 ///    raises \f$E(\Pi)\f$ (`Mesh_sequence_compression::motion_compensation_error()`).
 ///
 /// The partition \f$\Pi_0\f$ (steps 1–3 and 5, without refinement) is kept too, so that
@@ -128,22 +128,6 @@ public:
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
   /// the Reeb graph type
   typedef Mesh_sequence_compression::Reeb_graph<TriangleMesh> Reeb_graph;
-
-  /// Tuning of the method; the defaults are those used throughout the package.
-  struct Options
-  {
-    /// minimum persistence of an eccentricity maximum, relative to the range of the
-    /// eccentricity over its component, for it to be a feature point
-    double feature_prominence = 0.1;
-    /// number of equal intervals of \f$\mu\f$ per component before merging
-    std::size_t intervals = 64;
-    /// candidate levels on each side of \f$\mu_c\f$ in the boundary refinement
-    std::size_t steps = 10;
-    /// width of the Gaussian smoothing \f$K_{min}\f$ along a boundary, in normalised arc length
-    double sigma = 0.05;
-    /// maximum number of sweeps of the motion-aware refinement
-    std::size_t max_motion_iterations = 100;
-  };
 
   /// Figures of one segmentation: sizes, iterations, errors, and time per stage in seconds.
   struct Statistics
@@ -221,6 +205,38 @@ public:
   ///     \cgalParamType{`bool`}
   ///     \cgalParamDefault{`true`}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{feature_prominence}
+  ///     \cgalParamDescription{minimum topological persistence of an eccentricity maximum, relative to the range of the
+  ///                           eccentricity over its component, for it to be a feature point (step 1)
+  ///                           (`Mesh_sequence_compression::parameters::feature_prominence()`)}
+  ///     \cgalParamType{`double`}
+  ///     \cgalParamDefault{0.1}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_intervals}
+  ///     \cgalParamDescription{number of equal intervals of \f$\mu\f$ per component before merging (step 3)
+  ///                           (`Mesh_sequence_compression::parameters::number_of_intervals()`)}
+  ///     \cgalParamType{`unsigned int`}
+  ///     \cgalParamDefault{64}
+  ///     \cgalParamExtra{0 counts as 1}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_refinement_steps}
+  ///     \cgalParamDescription{candidate levels on each side of \f$\mu_c\f$ in the concavity refinement of a boundary
+  ///                           (step 4) (`Mesh_sequence_compression::parameters::number_of_refinement_steps()`)}
+  ///     \cgalParamType{`unsigned int`}
+  ///     \cgalParamDefault{10}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{concavity_smoothing}
+  ///     \cgalParamDescription{width \f$\sigma\f$ of the Gaussian smoothing \f$K_{min}\f$ along a boundary, in normalised
+  ///                           arc length (step 4) (`Mesh_sequence_compression::parameters::concavity_smoothing()`)}
+  ///     \cgalParamType{`double`}
+  ///     \cgalParamDefault{0.05}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{max_motion_iterations}
+  ///     \cgalParamDescription{maximum number of sweeps of the motion-aware refinement (step 6)
+  ///                           (`Mesh_sequence_compression::parameters::max_motion_iterations()`)}
+  ///     \cgalParamType{`unsigned int`}
+  ///     \cgalParamDefault{100}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{animation_frames}
   ///     \cgalParamDescription{the frames of the animation, vertex `i` being the vertex of index `i`; enables the
   ///                           motion-aware refinement and the errors of `statistics()`}
@@ -241,128 +257,32 @@ public:
   ///     \cgalParamDefault{the kernel of the point type}
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
-  /// \param options tuning of the method
   /// \throws Mesh_sequence_compression::Invalid_input_error if `K` is 0 or larger than the number of
   ///         vertices, if the frames do not have one position per vertex or no frame, or if the
   ///         mesh is rejected by `Heat_kernel_diffusion_distance_3`
   template <typename NamedParameters = parameters::Default_named_parameters>
   explicit Reeb_graph_segmentation(const TriangleMesh& tm,
-                                   const NamedParameters& np = parameters::default_values(),
-                                   const Options& options = Options())
-    : options_(options)
+                                   const NamedParameters& np = parameters::default_values())
   {
-    namespace MSC = Mesh_sequence_compression;
-    namespace MSCI = Mesh_sequence_compression::internal;
-    using parameters::choose_parameter;
-    using parameters::get_parameter;
-    using parameters::get_parameter_reference;
-
-    const std::size_t K = static_cast<std::size_t>(
-      choose_parameter(get_parameter(np, MSC::internal_np::number_of_clusters), 30u));
-    const bool refine = choose_parameter(get_parameter(np, MSC::internal_np::refine_boundaries), true);
-    decltype(auto) frames_parameter = get_parameter_reference(np, MSC::internal_np::animation_frames);
-    const MSC::Mesh_sequence* frames = MSCI::animation_frames_pointer(frames_parameter);
-
-    const std::size_t V = static_cast<std::size_t>(num_vertices(tm));
-    if(K == 0)
-      throw MSC::Invalid_input_error("Reeb_graph_segmentation: the number of clusters must be at least 1");
-    if(K > V)
-      throw MSC::Invalid_input_error("Reeb_graph_segmentation: " + std::to_string(K) + " clusters asked for a mesh of "
-                                     + std::to_string(V) + " vertices");
-    if(frames != nullptr && (frames->number_of_vertices() != V || frames->number_of_frames() == 0))
-      throw MSC::Invalid_input_error("Reeb_graph_segmentation: the animation frames have "
-                                     + std::to_string(frames->number_of_vertices()) + " vertices and "
-                                     + std::to_string(frames->number_of_frames()) + " frames for a mesh of "
-                                     + std::to_string(V) + " vertices");
-
-    MSCI::Stopwatch total, watch;
-    const auto hk_np = MSCI::with_segmentation_eigenpairs(np);
-    typedef typename MSCI::Diffusion_distance_for<TriangleMesh, NamedParameters>::type Diffusion_distance;
-    const Diffusion_distance hk(tm, hk_np);
-    stats_.seconds_eigenpairs = watch.lap();
-    stats_.vertices = V;
-    stats_.eigenpairs = hk.number_of_eigenpairs();
-    stats_.diffusion_time = hk.diffusion_time();
-
-    vertices_.resize(V);
-    for(std::size_t i = 0; i < V; ++i) vertices_[i] = hk.vertex(i);
-    const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                      get_const_property_map(CGAL::vertex_point, tm));
-    MSCI::Segmentation_mesh mesh;
-    MSCI::build_segmentation_mesh(tm, vpm, [&hk](vertex_descriptor v) { return hk.vertex_index(v); }, mesh);
-    stats_.components = mesh.number_of_components;
-    const std::vector<double>& area = hk.vertex_areas();
-
-    // 1-2. feature points and mu (eq. 1)
-    feature_point_indices_ = MSCI::persistent_maxima(mesh, hk.diffusion_eccentricities(), options_.feature_prominence);
-    mu_.assign(V, 0.0);
-    std::vector<double> d;
-    for(std::size_t p : feature_point_indices_) {
-      hk.squared_distances_from(p, d);
-      for(std::size_t v = 0; v < V; ++v)
-        if(std::isfinite(d[v])) mu_[v] += d[v] * area[p];
-    }
-    std::vector<double> component_area(mesh.number_of_components, 0.0);
-    for(std::size_t v = 0; v < V; ++v) component_area[mesh.component[v]] += area[v];
-    for(std::size_t v = 0; v < V; ++v) mu_[v] /= component_area[mesh.component[v]];
-    stats_.seconds_scalar_function = watch.lap();
-
-    // 3. Reeb graph
-    MSCI::Reeb_construction rc;
-    MSCI::build_reeb_graph(mesh, mu_, options_.intervals, rc);
-    stats_.reeb_nodes = rc.nodes.size();
-    stats_.reeb_edges = rc.edges.size();
-    stats_.seconds_reeb_graph = watch.lap();
-
-    // 5 without refinement: Pi_0
-    unrefined_ = rc.node_of_vertex;
-    MSCI::adjust_cluster_count(mesh, mu_, area, K, unrefined_);
-    stats_.seconds_cluster_count = watch.lap();
-
-    std::vector<double> refined_levels;
-    if(refine) {
-      // 4. concavity refinement of the Reeb boundaries, then 5
-      kmin_ = MSCI::principal_curvatures(mesh).k_min;
-      stats_.seconds_curvature = watch.lap();
-      clusters_ = rc.node_of_vertex;
-      MSCI::Concavity_refinement_options copt;
-      copt.steps = options_.steps;
-      copt.sigma = options_.sigma;
-      const MSCI::Concavity_refinement_result cres =
-        MSCI::refine_boundaries_by_concavity(mesh, mu_, kmin_, rc, clusters_, copt);
-      refined_levels = cres.refined_value;
-      stats_.boundary_iterations = cres.iterations;
-      stats_.boundaries_moved = cres.boundaries_moved;
-      stats_.seconds_boundary_refinement = watch.lap();
-      MSCI::adjust_cluster_count(mesh, mu_, area, K, clusters_);
-      stats_.seconds_cluster_count += watch.lap();
-    } else {
-      clusters_ = unrefined_;
-    }
-    number_of_clusters_ = MSCI::renumber_clusters(clusters_);
-
-    std::vector<std::size_t> concavity_refined;
-    if(refine && frames != nullptr) {
-      // 6. motion-aware refinement
-      concavity_refined = clusters_;
-      const MSCI::Motion_refinement_result mres =
-        MSCI::refine_by_motion(mesh, *frames, clusters_, number_of_clusters_, options_.max_motion_iterations);
-      stats_.motion_iterations = mres.iterations;
-      stats_.motion_moves = mres.moves;
-      stats_.seconds_motion_refinement = watch.lap();
-    }
-    stats_.seconds_total = total.lap();
-
-    if(frames != nullptr) {
-      stats_.error_unrefined = MSC::motion_compensation_error(*frames, unrefined_);
-      stats_.error_refined = MSC::motion_compensation_error(*frames, clusters_);
-      if(refine) stats_.error_concavity_refined = MSC::motion_compensation_error(*frames, concavity_refined);
-      stats_.seconds_errors = watch.lap();
-    }
-
-    graph_ = Reeb_graph(rc, refined_levels, [this](std::size_t i) { return vertices_[i]; });
-    for(std::size_t p : feature_point_indices_) feature_points_.push_back(vertices_[p]);
+    typedef typename Mesh_sequence_compression::internal::Diffusion_distance_for<TriangleMesh, NamedParameters>::type
+      Diffusion_distance;
+    const Mesh_sequence_compression::internal::Stopwatch total;
+    check_parameters(static_cast<std::size_t>(num_vertices(tm)), np);
+    segment(Diffusion_distance::make_indexed_mesh(tm, np, "Reeb_graph_segmentation", true), np, total);
   }
+
+  /// \cond SKIP_IN_MANUAL
+  // Segments an indexed mesh made with adjacency by
+  // `Heat_kernel_diffusion_distance_3::make_indexed_mesh()` for the same named parameters;
+  // the user's mesh need not exist any more.
+  template <typename IndexedMesh, typename NamedParameters>
+  Reeb_graph_segmentation(const std::shared_ptr<const IndexedMesh>& mesh, const NamedParameters& np)
+  {
+    const Mesh_sequence_compression::internal::Stopwatch total;
+    check_parameters(mesh->number_of_vertices(), np);
+    segment(mesh, np, total);
+  }
+  /// \endcond
 
   /// the number of clusters (\f$\max(K, C)\f$, see the class description)
   std::size_t number_of_clusters() const { return number_of_clusters_; }
@@ -393,7 +313,142 @@ public:
   const Statistics& statistics() const { return stats_; }
 
 private:
-  Options options_;
+  template <typename NamedParameters>
+  static void check_parameters(std::size_t V, const NamedParameters& np)
+  {
+    namespace MSC = Mesh_sequence_compression;
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    const std::size_t K = static_cast<std::size_t>(choose_parameter(
+      get_parameter(np, MSC::internal_np::number_of_clusters), MSC::internal::Segmentation_defaults::number_of_clusters));
+    decltype(auto) frames_parameter = parameters::get_parameter_reference(np, MSC::internal_np::animation_frames);
+    const MSC::Mesh_sequence* frames = MSC::internal::animation_frames_pointer(frames_parameter);
+    if(K == 0)
+      throw MSC::Invalid_input_error("Reeb_graph_segmentation: the number of clusters must be at least 1");
+    if(K > V)
+      throw MSC::Invalid_input_error("Reeb_graph_segmentation: " + std::to_string(K) + " clusters asked for a mesh of "
+                                     + std::to_string(V) + " vertices");
+    if(frames != nullptr && (frames->number_of_vertices() != V || frames->number_of_frames() == 0))
+      throw MSC::Invalid_input_error("Reeb_graph_segmentation: the animation frames have "
+                                     + std::to_string(frames->number_of_vertices()) + " vertices and "
+                                     + std::to_string(frames->number_of_frames()) + " frames for a mesh of "
+                                     + std::to_string(V) + " vertices");
+  }
+
+  template <typename IndexedMesh, typename NamedParameters>
+  void segment(const std::shared_ptr<const IndexedMesh>& mesh_pointer, const NamedParameters& np,
+               Mesh_sequence_compression::internal::Stopwatch total)
+  {
+    namespace MSC = Mesh_sequence_compression;
+    namespace MSCI = Mesh_sequence_compression::internal;
+    typedef MSCI::Segmentation_defaults Defaults;
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    using parameters::get_parameter_reference;
+
+    const std::size_t K = static_cast<std::size_t>(
+      choose_parameter(get_parameter(np, MSC::internal_np::number_of_clusters), Defaults::number_of_clusters));
+    const bool refine = choose_parameter(get_parameter(np, MSC::internal_np::refine_boundaries), true);
+    const double feature_prominence = static_cast<double>(
+      choose_parameter(get_parameter(np, MSC::internal_np::feature_prominence), Defaults::feature_prominence));
+    const std::size_t intervals = static_cast<std::size_t>(
+      choose_parameter(get_parameter(np, MSC::internal_np::number_of_intervals), Defaults::number_of_intervals));
+    const std::size_t steps = static_cast<std::size_t>(choose_parameter(
+      get_parameter(np, MSC::internal_np::number_of_refinement_steps), Defaults::number_of_refinement_steps));
+    const double sigma = static_cast<double>(
+      choose_parameter(get_parameter(np, MSC::internal_np::concavity_smoothing), Defaults::concavity_smoothing));
+    const std::size_t max_motion_iterations = static_cast<std::size_t>(
+      choose_parameter(get_parameter(np, MSC::internal_np::max_motion_iterations), Defaults::max_motion_iterations));
+    decltype(auto) frames_parameter = get_parameter_reference(np, MSC::internal_np::animation_frames);
+    const MSC::Mesh_sequence* frames = MSCI::animation_frames_pointer(frames_parameter);
+
+    MSCI::Stopwatch watch;
+    const auto hk_np = MSCI::with_segmentation_eigenpairs(np);
+    typedef typename MSCI::Diffusion_distance_for<TriangleMesh, NamedParameters>::type Diffusion_distance;
+    const Diffusion_distance hk(mesh_pointer, hk_np); // shares the indexed mesh
+    const MSCI::Indexed_mesh& mesh = *mesh_pointer;
+    CGAL_precondition(mesh.has_adjacency());
+    const std::size_t V = mesh.number_of_vertices();
+    stats_.seconds_eigenpairs = watch.lap();
+    stats_.vertices = V;
+    stats_.eigenpairs = hk.number_of_eigenpairs();
+    stats_.diffusion_time = hk.diffusion_time();
+
+    vertices_ = mesh_pointer->vertices;
+    stats_.components = mesh.number_of_components;
+    const std::vector<double>& area = hk.vertex_areas();
+
+    // 1-2. feature points and mu (eq. 1)
+    feature_point_indices_ = MSCI::persistent_maxima(mesh, hk.diffusion_eccentricities(), feature_prominence);
+    mu_.assign(V, 0.0);
+    std::vector<double> d;
+    for(std::size_t p : feature_point_indices_) {
+      hk.squared_distances_from(p, d);
+      for(std::size_t v = 0; v < V; ++v)
+        if(std::isfinite(d[v])) mu_[v] += d[v] * area[p];
+    }
+    std::vector<double> component_area(mesh.number_of_components, 0.0);
+    for(std::size_t v = 0; v < V; ++v) component_area[mesh.component[v]] += area[v];
+    for(std::size_t v = 0; v < V; ++v) mu_[v] /= component_area[mesh.component[v]];
+    stats_.seconds_scalar_function = watch.lap();
+
+    // 3. Reeb graph
+    MSCI::Reeb_construction rc;
+    MSCI::build_reeb_graph(mesh, mu_, intervals, rc);
+    stats_.reeb_nodes = rc.nodes.size();
+    stats_.reeb_edges = rc.edges.size();
+    stats_.seconds_reeb_graph = watch.lap();
+
+    // 5 without refinement: Pi_0
+    unrefined_ = rc.node_of_vertex;
+    MSCI::adjust_cluster_count(mesh, mu_, area, K, unrefined_);
+    stats_.seconds_cluster_count = watch.lap();
+
+    std::vector<double> refined_levels;
+    if(refine) {
+      // 4. concavity refinement of the Reeb boundaries, then 5
+      kmin_ = MSCI::principal_curvatures(mesh).k_min;
+      stats_.seconds_curvature = watch.lap();
+      clusters_ = rc.node_of_vertex;
+      MSCI::Concavity_refinement_options copt;
+      copt.steps = steps;
+      copt.sigma = sigma;
+      const MSCI::Concavity_refinement_result cres =
+        MSCI::refine_boundaries_by_concavity(mesh, mu_, kmin_, rc, clusters_, copt);
+      refined_levels = cres.refined_value;
+      stats_.boundary_iterations = cres.iterations;
+      stats_.boundaries_moved = cres.boundaries_moved;
+      stats_.seconds_boundary_refinement = watch.lap();
+      MSCI::adjust_cluster_count(mesh, mu_, area, K, clusters_);
+      stats_.seconds_cluster_count += watch.lap();
+    } else {
+      clusters_ = unrefined_;
+    }
+    number_of_clusters_ = MSCI::renumber_clusters(clusters_);
+
+    std::vector<std::size_t> concavity_refined;
+    if(refine && frames != nullptr) {
+      // 6. motion-aware refinement
+      concavity_refined = clusters_;
+      const MSCI::Motion_refinement_result mres =
+        MSCI::refine_by_motion(mesh, *frames, clusters_, number_of_clusters_, max_motion_iterations);
+      stats_.motion_iterations = mres.iterations;
+      stats_.motion_moves = mres.moves;
+      stats_.seconds_motion_refinement = watch.lap();
+    }
+    stats_.seconds_total = total.lap();
+
+    if(frames != nullptr) {
+      stats_.error_unrefined = MSC::motion_compensation_error(*frames, unrefined_);
+      stats_.error_refined = MSC::motion_compensation_error(*frames, clusters_);
+      if(refine) stats_.error_concavity_refined = MSC::motion_compensation_error(*frames, concavity_refined);
+      stats_.seconds_errors = watch.lap();
+    }
+
+    graph_ = Reeb_graph(rc, refined_levels, [this](std::size_t i) { return vertices_[i]; });
+    for(std::size_t p : feature_point_indices_) feature_points_.push_back(vertices_[p]);
+  }
+
   std::vector<vertex_descriptor> vertices_;
   std::vector<std::size_t> clusters_, unrefined_, feature_point_indices_;
   std::vector<vertex_descriptor> feature_points_;

@@ -676,6 +676,33 @@ MSC_TEST_CASE("the default segmentation runs when no cluster map is given")
   MSC_CHECK(within_window(s.bpvf, 8.0));
 }
 
+MSC_TEST_CASE("the encoder keeps no reference to its mesh: destroyed after construction, same stream")
+{
+  const MSC::Mesh_sequence seq = MSC::examples::make_sample_sequence(3, 12);
+  const auto np = MSC::parameters::target_bpvf(8.0, MSC::parameters::number_of_clusters(7u));
+  const Surface_mesh alive = mesh_of<Surface_mesh>(seq);
+  const Polyhedron alive_poly = mesh_of<Polyhedron>(seq);
+  std::ostringstream expected, expected_poly;
+  CGAL::Mesh_sequence_encoder<Surface_mesh>(alive, np).encode(seq, expected);
+  CGAL::Mesh_sequence_encoder<Polyhedron>(alive_poly, np).encode(seq, expected_poly);
+
+  // Polyhedron_3: its descriptors are pointers into the mesh, so a kept reference would dangle.
+  std::unique_ptr<CGAL::Mesh_sequence_encoder<Polyhedron> > poly_encoder;
+  std::unique_ptr<CGAL::Mesh_sequence_encoder<Surface_mesh> > sm_encoder;
+  {
+    const Polyhedron poly = mesh_of<Polyhedron>(seq);
+    poly_encoder.reset(new CGAL::Mesh_sequence_encoder<Polyhedron>(poly, np));
+    Surface_mesh sm = mesh_of<Surface_mesh>(seq);
+    sm_encoder.reset(new CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, np));
+    sm.clear(); // its storage is released before the mesh dies
+  }
+  std::ostringstream from_poly, from_sm;
+  poly_encoder->encode(seq, from_poly);
+  sm_encoder->encode(seq, from_sm);
+  MSC_CHECK(from_sm.str() == expected.str());
+  MSC_CHECK(from_poly.str() == expected_poly.str());
+}
+
 // ------------------------------------------------------------------- shared data
 
 MSC_TEST_CASE("data/rate control and round trips on the shared sequences, 2 to 12 bpvf")

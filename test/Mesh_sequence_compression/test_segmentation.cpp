@@ -186,8 +186,9 @@ MSC_TEST_CASE("curvature/sphere")
 {
   Mesh m;
   make_sphere(m, 4, 2.0);
-  MSCI::Segmentation_mesh sm;
-  MSCI::build_segmentation_mesh(m, get(CGAL::vertex_point, m), [](Vertex v) { return std::size_t(v); }, sm);
+  typedef CGAL::Heat_kernel_diffusion_distance_3<Mesh> Diffusion;
+  const auto indexed = Diffusion::make_indexed_mesh(m, MSC::parameters::default_values(), "test", true);
+  const MSCI::Indexed_mesh& sm = *indexed;
   const MSCI::Principal_curvatures pc = MSCI::principal_curvatures(sm);
   for(std::size_t v = 0; v < sm.number_of_vertices(); ++v) {
     MSC_CHECK_CLOSE(pc.k_min[v], 0.5, 0.01);
@@ -201,8 +202,8 @@ MSC_TEST_CASE("curvature/torus_signs")
   // equator k = -1/(R-r) (saddle: the negative one is the minimum) and 1/r
   const double R = 2, r = 0.5;
   const int nu = 120, nv = 40;
-  std::vector<MSCI::Segmentation_mesh::Point> pts;
-  std::vector<MSCI::Segmentation_mesh::Triangle> tris;
+  std::vector<MSCI::Indexed_mesh::Point> pts;
+  std::vector<MSCI::Indexed_mesh::Triangle> tris;
   for(int i = 0; i < nu; ++i)
     for(int j = 0; j < nv; ++j) {
       const double u = 2 * pi * i / nu, w = 2 * pi * j / nv;
@@ -214,7 +215,7 @@ MSC_TEST_CASE("curvature/torus_signs")
       tris.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1)}});
       tris.push_back({{id(i, j), id(i + 1, j + 1), id(i, j + 1)}});
     }
-  MSCI::Segmentation_mesh sm;
+  MSCI::Indexed_mesh sm;
   sm.build(pts, tris);
   const MSCI::Principal_curvatures pc = MSCI::principal_curvatures(sm);
   const std::size_t outer = id(0, 0), inner = id(0, nv / 2);
@@ -257,9 +258,11 @@ MSC_TEST_CASE("reeb/tree_of_a_genus_zero_surface")
   // the Reeb graph of a sphere-like surface is a tree: connected, edges = nodes - 1
   MSC_CHECK(g.number_of_nodes() >= 6);
   MSC_CHECK(g.number_of_edges() + 1 == g.number_of_nodes());
-  MSCI::Index_union_find uf(g.number_of_nodes());
-  for(const auto& e : g.edges()) uf.unite(e.lower, e.upper);
-  for(std::size_t i = 0; i < g.number_of_nodes(); ++i) MSC_CHECK(uf.find(i) == 0);
+  CGAL::Union_find<std::size_t> uf;
+  std::vector<CGAL::Union_find<std::size_t>::handle> node(g.number_of_nodes());
+  for(std::size_t i = 0; i < g.number_of_nodes(); ++i) node[i] = uf.make_set(i);
+  for(const auto& e : g.edges()) uf.unify_sets(node[e.lower], node[e.upper]);
+  MSC_CHECK(uf.number_of_sets() == 1);
   // merging left fewer intervals than the initial ones
   MSC_CHECK(g.number_of_merged_intervals() < g.number_of_initial_intervals());
   // every vertex in exactly one node, with mu inside the node's interval

@@ -36,6 +36,11 @@ CGAL_MSC_NAMED_PARAMETER_TAG(target_bpvf)
 CGAL_MSC_NAMED_PARAMETER_TAG(vertex_cluster_map)
 CGAL_MSC_NAMED_PARAMETER_TAG(progress_callback)
 CGAL_MSC_NAMED_PARAMETER_TAG(lossless)
+CGAL_MSC_NAMED_PARAMETER_TAG(feature_prominence)
+CGAL_MSC_NAMED_PARAMETER_TAG(number_of_intervals)
+CGAL_MSC_NAMED_PARAMETER_TAG(number_of_refinement_steps)
+CGAL_MSC_NAMED_PARAMETER_TAG(concavity_smoothing)
+CGAL_MSC_NAMED_PARAMETER_TAG(max_motion_iterations)
 #undef CGAL_MSC_NAMED_PARAMETER_TAG
 } // namespace internal_np
 /// \endcond
@@ -107,6 +112,11 @@ CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(target_bpvf)
 CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(vertex_cluster_map)
 CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(progress_callback)
 CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(lossless)
+CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(feature_prominence)
+CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(number_of_intervals)
+CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(number_of_refinement_steps)
+CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(concavity_smoothing)
+CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(max_motion_iterations)
 #endif
 #undef CGAL_MSC_NAMED_PARAMETER_FUNCTIONS
 

@@ -11,7 +11,7 @@
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SEGMENTATION_BOUNDARY_REFINEMENT_H
 
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/reeb_graph_construction.h>
-#include <CGAL/Mesh_sequence_compression/internal/mesh/segmentation_mesh.h>
+#include <CGAL/Mesh_sequence_compression/internal/mesh/indexed_mesh.h>
 
 #include <algorithm>
 #include <cmath>
@@ -52,7 +52,7 @@ struct Concavity_refinement_result
 class Concavity_energy
 {
 public:
-  Concavity_energy(const Segmentation_mesh& m, const std::vector<double>& mu, const std::vector<double>& kmin,
+  Concavity_energy(const Indexed_mesh& m, const std::vector<double>& mu, const std::vector<double>& kmin,
                    double sigma)
     : m_(m), mu_(mu), kmin_(kmin), sigma_(sigma), in_region_(m.number_of_vertices(), 0),
       slot_of_edge_(m.edges.size(), std::size_t(-1))
@@ -122,8 +122,8 @@ public:
         s = next;
       }
       double length = 0;
-      for(std::size_t i = 0; i + 1 < chain.size(); ++i) length += Segmentation_mesh::distance(point[chain[i]], point[chain[i + 1]]);
-      if(closed && chain.size() > 1) length += Segmentation_mesh::distance(point[chain.back()], point[chain.front()]);
+      for(std::size_t i = 0; i + 1 < chain.size(); ++i) length += Indexed_mesh::distance(point[chain[i]], point[chain[i + 1]]);
+      if(closed && chain.size() > 1) length += Indexed_mesh::distance(point[chain.back()], point[chain.front()]);
       if(length > best_length) { best_length = length; best_chain = chain; best_closed = closed; }
     };
     for(std::size_t p = 0; p < P; ++p) // open chains first, from an end
@@ -136,12 +136,12 @@ public:
     // arc length positions and lengths attached to each point (half of each side)
     std::vector<double> pos(n, 0.0), weight(n, 0.0);
     for(std::size_t i = 1; i < n; ++i) {
-      const double d = Segmentation_mesh::distance(point[best_chain[i - 1]], point[best_chain[i]]);
+      const double d = Indexed_mesh::distance(point[best_chain[i - 1]], point[best_chain[i]]);
       pos[i] = pos[i - 1] + d;
       weight[i - 1] += d / 2; weight[i] += d / 2;
     }
     if(best_closed) {
-      const double d = Segmentation_mesh::distance(point[best_chain[n - 1]], point[best_chain[0]]);
+      const double d = Indexed_mesh::distance(point[best_chain[n - 1]], point[best_chain[0]]);
       weight[n - 1] += d / 2; weight[0] += d / 2;
     }
     double energy = 0;
@@ -160,7 +160,7 @@ public:
   }
 
 private:
-  const Segmentation_mesh& m_;
+  const Indexed_mesh& m_;
   const std::vector<double>& mu_;
   const std::vector<double>& kmin_;
   double sigma_;
@@ -182,7 +182,7 @@ private:
 // (E is the mean concavity, so lower is more concave.) The vertices of R are then
 // relabelled: A below mu', B from mu' up.
 inline Concavity_refinement_result
-refine_boundaries_by_concavity(const Segmentation_mesh& m, const std::vector<double>& mu,
+refine_boundaries_by_concavity(const Indexed_mesh& m, const std::vector<double>& mu,
                                const std::vector<double>& kmin, const Reeb_construction& graph,
                                std::vector<std::size_t>& label,
                                const Concavity_refinement_options& opt = Concavity_refinement_options())
@@ -202,7 +202,7 @@ refine_boundaries_by_concavity(const Segmentation_mesh& m, const std::vector<dou
     for(std::size_t v = 0; v < V; ++v) {
       if(label[v] != A && label[v] != B) continue;
       const std::size_t other = label[v] == A ? B : A;
-      for(const std::size_t* it = m.vertex_vertices.row_begin(v); it != m.vertex_vertices.row_end(v); ++it)
+      for(const std::uint32_t* it = m.vertex_vertices.begin(v); it != m.vertex_vertices.end(v); ++it)
         if(label[*it] == other) { seeds.push_back(v); break; }
     }
     if(seeds.empty()) continue;
@@ -214,7 +214,7 @@ refine_boundaries_by_concavity(const Segmentation_mesh& m, const std::vector<dou
       region.clear();
       for(std::size_t v : seeds) { stamp[v] = tag; region.push_back(v); }
       for(std::size_t i = 0; i < region.size(); ++i)
-        for(const std::size_t* it = m.vertex_vertices.row_begin(region[i]); it != m.vertex_vertices.row_end(region[i]); ++it) {
+        for(const std::uint32_t* it = m.vertex_vertices.begin(region[i]); it != m.vertex_vertices.end(region[i]); ++it) {
           const std::size_t u = *it;
           if(stamp[u] == tag || (label[u] != A && label[u] != B) || mu[u] < c - d || mu[u] > c + d) continue;
           stamp[u] = tag;
@@ -222,7 +222,7 @@ refine_boundaries_by_concavity(const Segmentation_mesh& m, const std::vector<dou
         }
       isolated = true;
       for(std::size_t v : region) {
-        for(const std::size_t* it = m.vertex_vertices.row_begin(v); it != m.vertex_vertices.row_end(v); ++it)
+        for(const std::uint32_t* it = m.vertex_vertices.begin(v); it != m.vertex_vertices.end(v); ++it)
           if(label[*it] != A && label[*it] != B) { isolated = false; break; }
         if(!isolated) break;
       }

@@ -7,7 +7,7 @@
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SEGMENTATION_CLUSTER_COUNT_ADJUSTMENT_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SEGMENTATION_CLUSTER_COUNT_ADJUSTMENT_H
 
-#include <CGAL/Mesh_sequence_compression/internal/mesh/segmentation_mesh.h>
+#include <CGAL/Mesh_sequence_compression/internal/mesh/indexed_mesh.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -25,7 +25,7 @@ namespace internal {
 // Relabels so that each cluster is one connected set of vertices (a label whose vertices
 // form several edge-connected pieces becomes several clusters), numbered 0, 1, ... in the
 // order of their smallest vertex. Returns the number of clusters.
-inline std::size_t make_clusters_connected(const Segmentation_mesh& m, std::vector<std::size_t>& label)
+inline std::size_t make_clusters_connected(const Indexed_mesh& m, std::vector<std::size_t>& label)
 {
   const std::size_t V = m.number_of_vertices();
   std::vector<std::size_t> out(V, std::size_t(-1));
@@ -37,7 +37,7 @@ inline std::size_t make_clusters_connected(const Segmentation_mesh& m, std::vect
     stack.assign(1, s);
     while(!stack.empty()) {
       const std::size_t v = stack.back(); stack.pop_back();
-      for(const std::size_t* it = m.vertex_vertices.row_begin(v); it != m.vertex_vertices.row_end(v); ++it)
+      for(const std::uint32_t* it = m.vertex_vertices.begin(v); it != m.vertex_vertices.end(v); ++it)
         if(out[*it] == std::size_t(-1) && label[*it] == label[s]) { out[*it] = n; stack.push_back(*it); }
     }
     ++n;
@@ -62,7 +62,7 @@ inline std::size_t renumber_clusters(std::vector<std::size_t>& label)
 // slabs have about equal area; the connected pieces of each slab become clusters (the first
 // keeps id k, the others get new ids from `next_id`). Returns the number of new clusters
 // (0: f does not separate the cluster).
-inline std::size_t split_cluster_at_quantiles(const Segmentation_mesh& m, const std::vector<double>& f,
+inline std::size_t split_cluster_at_quantiles(const Indexed_mesh& m, const std::vector<double>& f,
                                               const std::vector<double>& area, std::vector<std::size_t>& label,
                                               std::size_t k, std::size_t parts, std::size_t& next_id)
 {
@@ -102,7 +102,7 @@ inline std::size_t split_cluster_at_quantiles(const Segmentation_mesh& m, const 
     stack.assign(1, s);
     while(!stack.empty()) {
       const std::size_t v = stack.back(); stack.pop_back();
-      for(const std::size_t* it = m.vertex_vertices.row_begin(v); it != m.vertex_vertices.row_end(v); ++it)
+      for(const std::uint32_t* it = m.vertex_vertices.begin(v); it != m.vertex_vertices.end(v); ++it)
         if(piece[*it] == std::size_t(-1) && label[*it] == k && slab(*it) == side) {
           piece[*it] = id; stack.push_back(*it);
         }
@@ -113,7 +113,7 @@ inline std::size_t split_cluster_at_quantiles(const Segmentation_mesh& m, const 
 }
 
 // Number of hops from the vertex of largest f (smallest index among ties) within cluster k.
-inline std::vector<double> hops_within_cluster(const Segmentation_mesh& m, const std::vector<double>& f,
+inline std::vector<double> hops_within_cluster(const Indexed_mesh& m, const std::vector<double>& f,
                                                const std::vector<std::size_t>& label, std::size_t k)
 {
   std::vector<double> d(label.size(), std::numeric_limits<double>::infinity());
@@ -123,7 +123,7 @@ inline std::vector<double> hops_within_cluster(const Segmentation_mesh& m, const
   std::vector<std::size_t> queue(1, source);
   d[source] = 0;
   for(std::size_t i = 0; i < queue.size(); ++i)
-    for(const std::size_t* it = m.vertex_vertices.row_begin(queue[i]); it != m.vertex_vertices.row_end(queue[i]); ++it)
+    for(const std::uint32_t* it = m.vertex_vertices.begin(queue[i]); it != m.vertex_vertices.end(queue[i]); ++it)
       if(label[*it] == k && d[*it] == std::numeric_limits<double>::infinity()) {
         d[*it] = d[queue[i]] + 1; queue.push_back(*it);
       }
@@ -134,7 +134,7 @@ inline std::vector<double> hops_within_cluster(const Segmentation_mesh& m, const
 // under `below`) into the neighbour it shares the most mesh edges with (ties: the smaller
 // neighbour area, then the smaller id); ids stay in [0, n-1). Returns false if there is no
 // such cluster.
-inline bool merge_smallest_cluster(const Segmentation_mesh& m, const std::vector<double>& area,
+inline bool merge_smallest_cluster(const Indexed_mesh& m, const std::vector<double>& area,
                                    std::vector<std::size_t>& label, std::size_t n, double below)
 {
   std::vector<double> ca(n, 0.0);
@@ -186,7 +186,7 @@ struct Cluster_count_statistics
 // adjacent, so no merge crosses components and each component keeps at least one cluster.
 // Every cluster stays connected: a split yields connected pieces, a merge joins two
 // adjacent connected sets.
-inline Cluster_count_statistics adjust_cluster_count(const Segmentation_mesh& m, const std::vector<double>& mu,
+inline Cluster_count_statistics adjust_cluster_count(const Indexed_mesh& m, const std::vector<double>& mu,
                                                      const std::vector<double>& area, std::size_t K,
                                                      std::vector<std::size_t>& label)
 {

@@ -7,7 +7,9 @@
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SEGMENTATION_FEATURE_POINTS_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SEGMENTATION_FEATURE_POINTS_H
 
-#include <CGAL/Mesh_sequence_compression/internal/mesh/segmentation_mesh.h>
+#include <CGAL/Mesh_sequence_compression/internal/mesh/indexed_mesh.h>
+
+#include <CGAL/Union_find.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -31,7 +33,7 @@ namespace internal {
 // the highest peak of every component always is (every component gets a feature point).
 //
 // Returns vertex indices sorted by component, then by decreasing f.
-inline std::vector<std::size_t> persistent_maxima(const Segmentation_mesh& mesh, const std::vector<double>& f,
+inline std::vector<std::size_t> persistent_maxima(const Indexed_mesh& mesh, const std::vector<double>& f,
                                                   double relative_prominence)
 {
   const std::size_t V = mesh.number_of_vertices();
@@ -48,35 +50,41 @@ inline std::vector<std::size_t> persistent_maxima(const Segmentation_mesh& mesh,
     cmax[mesh.component[v]] = (std::max)(cmax[mesh.component[v]], f[v]);
   }
 
-  std::vector<std::size_t> parent(V, std::size_t(-1)); // -1: not swept yet
-  std::vector<std::size_t> peak(V, 0);                // valid at roots
-  std::vector<double> prominence(V, -1);              // valid at peaks: -1 not a peak
-  auto find = [&](std::size_t i) {
-    while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
-    return i;
+  typedef CGAL::Union_find<std::size_t> Union_find;
+  Union_find uf;                                // the swept regions
+  std::vector<Union_find::handle> region(V);
+  std::vector<char> swept(V, 0);
+  std::vector<std::size_t> peak(V, 0);          // valid at the root of each region (by its value)
+  std::vector<double> prominence(V, -1);        // valid at peaks: -1 not a peak
+  auto root = [&](std::size_t i) { return *uf.find(region[i]); };
+  // unites the regions of roots a and b, the result keeping peak p
+  auto unite = [&](std::size_t a, std::size_t b, std::size_t p) {
+    uf.unify_sets(region[a], region[b]);
+    peak[root(a)] = p;
   };
   // Order of peaks: higher f first, then smaller index (the sweep order).
   auto higher = [&](std::size_t a, std::size_t b) { return f[a] > f[b] || (f[a] == f[b] && a < b); };
 
   for(std::size_t v : order) {
-    parent[v] = v;
+    region[v] = uf.make_set(v);
+    swept[v] = 1;
     peak[v] = v;
     bool has_swept_neighbour = false;
-    for(const std::size_t* it = mesh.vertex_vertices.row_begin(v); it != mesh.vertex_vertices.row_end(v); ++it) {
+    for(const std::uint32_t* it = mesh.vertex_vertices.begin(v); it != mesh.vertex_vertices.end(v); ++it) {
       const std::size_t u = *it;
-      if(parent[u] == std::size_t(-1)) continue;
-      const std::size_t ru = find(u), rv = find(v);
+      if(!swept[u]) continue;
+      const std::size_t ru = root(u), rv = root(v);
       if(ru == rv) continue;
       if(!has_swept_neighbour) { // v joins the region of u
         has_swept_neighbour = true;
-        parent[rv] = ru;
+        unite(ru, rv, peak[ru]);
         continue;
       }
       // two regions meet at v: the one with the lower peak dies here
       std::size_t survivor = ru, dying = rv;
       if(higher(peak[rv], peak[ru])) std::swap(survivor, dying);
       prominence[peak[dying]] = f[peak[dying]] - f[v];
-      parent[dying] = survivor;
+      unite(survivor, dying, peak[survivor]);
     }
     if(!has_swept_neighbour) prominence[v] = inf; // a new peak, immortal until it dies
   }

@@ -10,7 +10,9 @@
 
 #include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
 #include <CGAL/Mesh_sequence_compression/internal/motion_model/affine_fit.h>
-#include <CGAL/Mesh_sequence_compression/internal/mesh/segmentation_mesh.h>
+#include <CGAL/Mesh_sequence_compression/internal/mesh/indexed_mesh.h>
+
+#include <CGAL/Union_find.h>
 
 #include <Eigen/Dense>
 
@@ -34,14 +36,17 @@ struct Motion_refinement_result
 // Whether removing v from cluster k keeps cluster k connected, by a local sufficient test:
 // the neighbours of v in k must be connected through the triangles around v (two of them
 // are joined when they span a triangle with v). Then any path through v can go around it.
-inline bool removal_keeps_connected(const Segmentation_mesh& m, const std::vector<std::size_t>& label, std::size_t v,
-                                    std::size_t k, Index_union_find& uf, std::vector<std::size_t>& local)
+inline bool removal_keeps_connected(const Indexed_mesh& m, const std::vector<std::size_t>& label, std::size_t v,
+                                    std::size_t k, std::vector<std::size_t>& local)
 {
+  typedef CGAL::Union_find<std::size_t> Union_find;
   local.clear();
-  for(const std::size_t* it = m.vertex_vertices.row_begin(v); it != m.vertex_vertices.row_end(v); ++it)
+  for(const std::uint32_t* it = m.vertex_vertices.begin(v); it != m.vertex_vertices.end(v); ++it)
     if(label[*it] == k) local.push_back(*it);
   if(local.size() <= 1) return true;
-  uf.reset(local.size());
+  Union_find uf;
+  std::vector<Union_find::handle> set_of(local.size());
+  for(std::size_t i = 0; i < local.size(); ++i) set_of[i] = uf.make_set(i);
   auto position = [&](std::size_t u) {
     for(std::size_t i = 0; i < local.size(); ++i) if(local[i] == u) return i;
     return std::size_t(-1);
@@ -51,10 +56,9 @@ inline bool removal_keeps_connected(const Segmentation_mesh& m, const std::vecto
     std::size_t p[2]; int n = 0;
     for(int i = 0; i < 3; ++i)
       if(t[i] != v && label[t[i]] == k) p[n++] = position(t[i]);
-    if(n == 2) uf.unite(p[0], p[1]);
+    if(n == 2) uf.unify_sets(set_of[p[0]], set_of[p[1]]);
   }
-  for(std::size_t i = 1; i < local.size(); ++i) if(uf.find(i) != uf.find(0)) return false;
-  return true;
+  return uf.number_of_sets() == 1;
 }
 
 // Lloyd-like descent on E(Pi) with the number of clusters fixed. Each sweep: fit the
@@ -65,7 +69,7 @@ inline bool removal_keeps_connected(const Segmentation_mesh& m, const std::vecto
 // stays connected (local test above). At fixed maps every move lowers the error, and
 // refitting does not raise it, so E(Pi) never increases; sweeps stop when none moves or
 // after `max_iterations`.
-inline Motion_refinement_result refine_by_motion(const Segmentation_mesh& m, const Mesh_sequence& seq,
+inline Motion_refinement_result refine_by_motion(const Indexed_mesh& m, const Mesh_sequence& seq,
                                                  std::vector<std::size_t>& label, std::size_t number_of_clusters,
                                                  std::size_t max_iterations = 100, std::size_t min_cluster_size = 4)
 {
@@ -75,7 +79,6 @@ inline Motion_refinement_result refine_by_motion(const Segmentation_mesh& m, con
   const double* x0 = seq.frame(0);
   std::vector<Affine_matrix, Eigen::aligned_allocator<Affine_matrix> > maps(K * F);
   std::vector<std::size_t> size(K, 0);
-  Index_union_find uf;
   std::vector<std::size_t> local, candidates;
   auto cost = [&](std::size_t v, std::size_t k) {
     const Eigen::Vector3d x(x0[3 * v], x0[3 * v + 1], x0[3 * v + 2]);
@@ -100,7 +103,7 @@ inline Motion_refinement_result refine_by_motion(const Segmentation_mesh& m, con
     for(std::size_t v = 0; v < V; ++v) {
       const std::size_t k = label[v];
       candidates.clear();
-      for(const std::size_t* it = m.vertex_vertices.row_begin(v); it != m.vertex_vertices.row_end(v); ++it)
+      for(const std::uint32_t* it = m.vertex_vertices.begin(v); it != m.vertex_vertices.end(v); ++it)
         if(label[*it] != k && std::find(candidates.begin(), candidates.end(), label[*it]) == candidates.end())
           candidates.push_back(label[*it]);
       if(candidates.empty() || size[k] <= min_cluster_size) continue;
@@ -112,7 +115,7 @@ inline Motion_refinement_result refine_by_motion(const Segmentation_mesh& m, con
         const double e = cost(v, c);
         if(e < best) { best = e; into = c; }
       }
-      if(into == k || !removal_keeps_connected(m, label, v, k, uf, local)) continue;
+      if(into == k || !removal_keeps_connected(m, label, v, k, local)) continue;
       label[v] = into;
       --size[k]; ++size[into];
       ++moved;

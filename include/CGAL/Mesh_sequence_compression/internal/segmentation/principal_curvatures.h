@@ -8,7 +8,7 @@
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SEGMENTATION_PRINCIPAL_CURVATURES_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SEGMENTATION_PRINCIPAL_CURVATURES_H
 
-#include <CGAL/Mesh_sequence_compression/internal/mesh/segmentation_mesh.h>
+#include <CGAL/Mesh_sequence_compression/internal/mesh/indexed_mesh.h>
 
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Simple_cartesian.h>
@@ -37,7 +37,7 @@ struct Principal_curvatures
 // Neighbourhood: the smallest k-ring (k >= 2) holding at least `min_points` vertices (the
 // fit needs 6; more makes it robust to noise), at most 4 rings. A vertex whose
 // neighbourhood is too small or degenerate gets curvature 0 (no evidence of concavity).
-inline Principal_curvatures principal_curvatures(const Segmentation_mesh& m, std::size_t min_points = 16)
+inline Principal_curvatures principal_curvatures(const Indexed_mesh& m, std::size_t min_points = 16)
 {
   typedef CGAL::Simple_cartesian<double> K;
   typedef CGAL::Monge_via_jet_fitting<K> Fitting;
@@ -65,7 +65,7 @@ inline Principal_curvatures principal_curvatures(const Segmentation_mesh& m, std
     for(int k = 1; k <= 4; ++k) {
       next.clear();
       for(std::size_t u : ring)
-        for(const std::size_t* it = m.vertex_vertices.row_begin(u); it != m.vertex_vertices.row_end(u); ++it)
+        for(const std::uint32_t* it = m.vertex_vertices.begin(u); it != m.vertex_vertices.end(u); ++it)
           if(mark[*it] != v) { mark[*it] = v; next.push_back(*it); hood.push_back(*it); }
       ring.swap(next);
       if(ring.empty() || (k >= 2 && hood.size() >= min_points)) break;

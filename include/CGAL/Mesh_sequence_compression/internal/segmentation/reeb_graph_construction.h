@@ -10,7 +10,9 @@
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SEGMENTATION_REEB_GRAPH_CONSTRUCTION_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SEGMENTATION_REEB_GRAPH_CONSTRUCTION_H
 
-#include <CGAL/Mesh_sequence_compression/internal/mesh/segmentation_mesh.h>
+#include <CGAL/Mesh_sequence_compression/internal/mesh/indexed_mesh.h>
+
+#include <CGAL/Union_find.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -49,41 +51,45 @@ struct Reeb_construction
 // interpolation of `mu` over the triangles `tris` of one mesh component. The preimage of a
 // slab in one linear triangle is convex, hence connected, so the preimage's components are
 // those of the graph whose nodes are the triangles meeting the slab and whose arcs are the
-// shared edges (or shared vertices) meeting it. `uf` receives the unions (over triangle
-// indices); `in_band` marks the triangles meeting the slab.
-inline std::size_t count_slab_components(const Segmentation_mesh& m, const std::vector<double>& mu,
+// shared edges (or shared vertices) meeting it; both triangles of such an arc meet the slab.
+// `uf` receives one set per triangle meeting the slab (`set_of[t]`, by triangle index) and
+// the unions; `in_band` marks the triangles meeting the slab.
+typedef CGAL::Union_find<std::size_t> Triangle_union_find;
+
+inline std::size_t count_slab_components(const Indexed_mesh& m, const std::vector<double>& mu,
                                          const std::vector<std::size_t>& tris,
                                          const std::vector<std::size_t>& comp_edges,
                                          const std::vector<std::size_t>& comp_vertices, double a, double b,
-                                         Index_union_find& uf, std::vector<char>& in_band)
+                                         Triangle_union_find& uf, std::vector<Triangle_union_find::handle>& set_of,
+                                         std::vector<char>& in_band)
 {
+  uf.clear();
   for(std::size_t t : tris) {
     const auto& tr = m.triangles[t];
     const double lo = (std::min)({mu[tr[0]], mu[tr[1]], mu[tr[2]]});
     const double hi = (std::max)({mu[tr[0]], mu[tr[1]], mu[tr[2]]});
     in_band[t] = (lo <= b && hi >= a) ? 1 : 0;
-    uf.reset_one(t);
+    if(in_band[t]) set_of[t] = uf.make_set(t);
   }
   for(std::size_t e : comp_edges) {
     const double x = mu[m.edges[e][0]], y = mu[m.edges[e][1]];
     if((std::min)(x, y) > b || (std::max)(x, y) < a) continue;
     const std::size_t* first = m.edge_triangles.row_begin(e);
-    for(const std::size_t* it = first + 1; it != m.edge_triangles.row_end(e); ++it) uf.unite(*first, *it);
+    for(const std::size_t* it = first + 1; it != m.edge_triangles.row_end(e); ++it)
+      uf.unify_sets(set_of[*first], set_of[*it]);
   }
   // non-manifold vertices: fans that only share a vertex
   for(std::size_t v : comp_vertices) {
     if(mu[v] < a || mu[v] > b || m.vertex_triangles.size(v) < 2) continue;
     const std::size_t* first = m.vertex_triangles.row_begin(v);
-    for(const std::size_t* it = first + 1; it != m.vertex_triangles.row_end(v); ++it) uf.unite(*first, *it);
+    for(const std::size_t* it = first + 1; it != m.vertex_triangles.row_end(v); ++it)
+      uf.unify_sets(set_of[*first], set_of[*it]);
   }
-  std::size_t count = 0;
-  for(std::size_t t : tris)
-    if(in_band[t] && uf.find(t) == t) ++count;
-  return count;
+  return uf.number_of_sets();
 }
 
 // Builds the Reeb graph of `mu` with `bins` equal intervals per mesh component before merging.
-inline void build_reeb_graph(const Segmentation_mesh& m, const std::vector<double>& mu, std::size_t bins,
+inline void build_reeb_graph(const Indexed_mesh& m, const std::vector<double>& mu, std::size_t bins,
                              Reeb_construction& out)
 {
   const std::size_t V = m.number_of_vertices(), T = m.triangles.size(), C = m.number_of_components;
@@ -93,7 +99,8 @@ inline void build_reeb_graph(const Segmentation_mesh& m, const std::vector<doubl
   for(std::size_t v = 0; v < V; ++v) cv[m.component[v]].push_back(v);
   for(std::size_t t = 0; t < T; ++t) ct[m.component[m.triangles[t][0]]].push_back(t);
   for(std::size_t e = 0; e < m.edges.size(); ++e) ce[m.component[m.edges[e][0]]].push_back(e);
-  Index_union_find uf(T);
+  Triangle_union_find uf;
+  std::vector<Triangle_union_find::handle> set_of(T);
   std::vector<char> in_band(T, 0);
   bins = (std::max)(bins, std::size_t(1));
 
@@ -114,7 +121,7 @@ inline void build_reeb_graph(const Segmentation_mesh& m, const std::vector<doubl
     bound[bins] = hi;
     std::vector<std::size_t> count(bins);
     for(std::size_t i = 0; i < bins; ++i)
-      count[i] = count_slab_components(m, mu, ct[c], ce[c], cv[c], bound[i], bound[i + 1], uf, in_band);
+      count[i] = count_slab_components(m, mu, ct[c], ce[c], cv[c], bound[i], bound[i + 1], uf, set_of, in_band);
     out.initial_intervals += bins;
     // merge adjacent intervals with the same count, recounting each merged interval,
     // until adjacent intervals all differ
@@ -124,7 +131,7 @@ inline void build_reeb_graph(const Segmentation_mesh& m, const std::vector<doubl
         if(count[i] != count[i + 1]) { ++i; continue; }
         bound.erase(bound.begin() + std::ptrdiff_t(i + 1));
         count.erase(count.begin() + std::ptrdiff_t(i + 1));
-        count[i] = count_slab_components(m, mu, ct[c], ce[c], cv[c], bound[i], bound[i + 1], uf, in_band);
+        count[i] = count_slab_components(m, mu, ct[c], ce[c], cv[c], bound[i], bound[i + 1], uf, set_of, in_band);
         changed = true;
       }
     }
@@ -140,11 +147,11 @@ inline void build_reeb_graph(const Segmentation_mesh& m, const std::vector<doubl
     std::vector<std::size_t> node_of_triangle(T, 0), previous(T, 0);
     std::map<std::pair<std::size_t, std::size_t>, double> arcs;
     for(std::size_t i = 0; i < I; ++i) {
-      count_slab_components(m, mu, ct[c], ce[c], cv[c], bound[i], bound[i + 1], uf, in_band);
+      count_slab_components(m, mu, ct[c], ce[c], cv[c], bound[i], bound[i + 1], uf, set_of, in_band);
       std::map<std::size_t, std::size_t> node_of_root;
       for(std::size_t t : ct[c]) {
         if(!in_band[t]) continue;
-        auto ins = node_of_root.emplace(uf.find(t), out.nodes.size());
+        auto ins = node_of_root.emplace(*uf.find(set_of[t]), out.nodes.size());
         if(ins.second) out.nodes.push_back({c, bound[i], bound[i + 1], {}});
         node_of_triangle[t] = ins.first->second;
       }
