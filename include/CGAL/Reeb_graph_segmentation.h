@@ -224,11 +224,12 @@ public:
   ///                           (step 4) (`Mesh_sequence_compression::parameters::number_of_refinement_steps()`)}
   ///     \cgalParamType{`unsigned int`}
   ///     \cgalParamDefault{10}
+  ///     \cgalParamExtra{0 leaves every boundary at \f$\mu_c\f$}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{concavity_smoothing}
   ///     \cgalParamDescription{width \f$\sigma\f$ of the Gaussian smoothing \f$K_{min}\f$ along a boundary, in normalised
   ///                           arc length (step 4) (`Mesh_sequence_compression::parameters::concavity_smoothing()`)}
-  ///     \cgalParamType{`double`}
+  ///     \cgalParamType{`double`, positive}
   ///     \cgalParamDefault{0.05}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{max_motion_iterations}

@@ -703,6 +703,24 @@ MSC_TEST_CASE("the encoder keeps no reference to its mesh: destroyed after const
   MSC_CHECK(from_poly.str() == expected_poly.str());
 }
 
+MSC_TEST_CASE("the segmentation's named parameters reach the encoder's segmentation")
+{
+  namespace MSCP = MSC::parameters;
+  const MSC::Mesh_sequence seq = MSC::examples::make_sample_sequence(3, 12);
+  const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
+  const auto knobs = MSCP::number_of_clusters(7u, MSCP::number_of_intervals(8u, MSCP::feature_prominence(0.3,
+                     MSCP::number_of_refinement_steps(4u, MSCP::concavity_smoothing(0.1, MSCP::max_motion_iterations(2u))))));
+  std::ostringstream by_encoder, by_caller;
+  CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, MSCP::target_bpvf(8.0, knobs)).encode(seq, by_encoder);
+  const CGAL::Reeb_graph_segmentation<Surface_mesh> segmentation(sm, MSCP::animation_frames(std::cref(seq), knobs));
+  const std::vector<std::size_t>& labels = segmentation.cluster_of_vertex();
+  auto cmap = boost::make_function_property_map<Surface_mesh::Vertex_index>(
+    [&](Surface_mesh::Vertex_index v) { return labels[std::size_t(v)]; });
+  CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, MSCP::target_bpvf(8.0, MSCP::vertex_cluster_map(cmap))).encode(seq, by_caller);
+  MSC_CHECK(by_encoder.str() == by_caller.str());
+  MSC_CHECK(segmentation.reeb_graph().number_of_initial_intervals() == 8);
+}
+
 // ------------------------------------------------------------------- shared data
 
 MSC_TEST_CASE("data/rate control and round trips on the shared sequences, 2 to 12 bpvf")

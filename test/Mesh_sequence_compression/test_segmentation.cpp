@@ -406,6 +406,39 @@ MSC_TEST_CASE("segmentation/free_function")
   for(Vertex v : vertices(m)) MSC_CHECK(pm[v] == seg.cluster_of_vertex()[v]);
 }
 
+MSC_TEST_CASE("segmentation/knobs_are_named_parameters_and_reach_the_free_function")
+{
+  namespace MSCP = MSC::parameters;
+  const Mesh& m = body();
+  MSC::Mesh_sequence seq(m);
+  for(int f = 1; f < 12; ++f) seq.append_frame(body_pose(m, 0.9 * std::sin(0.5 * f)));
+  // the defaults, given explicitly, change nothing
+  const Segmentation by_default(m, MSCP::number_of_clusters(8u, MSCP::animation_frames(std::cref(seq))));
+  const Segmentation explicit_defaults(
+    m, MSCP::number_of_clusters(8u, MSCP::animation_frames(std::cref(seq), MSCP::feature_prominence(0.1,
+       MSCP::number_of_intervals(64u, MSCP::number_of_refinement_steps(10u, MSCP::concavity_smoothing(0.05,
+       MSCP::max_motion_iterations(100u))))))));
+  MSC_CHECK(explicit_defaults.cluster_of_vertex() == by_default.cluster_of_vertex());
+  // each knob is honoured
+  const Segmentation knobs(
+    m, MSCP::number_of_clusters(8u, MSCP::animation_frames(std::cref(seq), MSCP::number_of_intervals(8u,
+       MSCP::number_of_refinement_steps(0u, MSCP::max_motion_iterations(0u))))));
+  MSC_CHECK(knobs.reeb_graph().number_of_initial_intervals() == 8);
+  MSC_CHECK(knobs.statistics().boundary_iterations == 0);
+  MSC_CHECK(knobs.statistics().motion_iterations == 0 && knobs.statistics().motion_moves == 0);
+  const Segmentation every_maximum(m, MSCP::number_of_clusters(8u, MSCP::feature_prominence(0.0)));
+  MSC_CHECK(every_maximum.feature_points().size() >= by_default.feature_points().size());
+  const Segmentation highest_only(m, MSCP::number_of_clusters(8u, MSCP::feature_prominence(2.0)));
+  MSC_CHECK(highest_only.feature_points().size() == 1);
+  // and reaches segment_by_reeb_graph
+  Mesh copy = m;
+  auto pm = copy.add_property_map<Vertex, std::size_t>("v:knob_cluster", 0).first;
+  CGAL::segment_by_reeb_graph(copy, pm, MSCP::number_of_clusters(8u, MSCP::animation_frames(std::cref(seq),
+                                          MSCP::number_of_intervals(8u, MSCP::number_of_refinement_steps(0u,
+                                          MSCP::max_motion_iterations(0u))))));
+  for(Vertex v : vertices(copy)) MSC_CHECK(pm[v] == knobs.cluster_of_vertex()[v]);
+}
+
 MSC_TEST_CASE("segmentation/invalid_input")
 {
   const Mesh& m = body();

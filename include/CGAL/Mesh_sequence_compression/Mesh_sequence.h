@@ -46,6 +46,26 @@ std::array<double, 3> xyz_of(const P& p)
     return {{double(p[0]), double(p[1]), double(p[2])}};
 }
 
+// The faces of `tm` as triples of vertex indices (`vim`), in the order of faces(tm): the one
+// reading of a mesh's connectivity. Returns false, `out` incomplete, on a face that is not a triangle.
+template <typename TriangleMesh, typename VertexIndexMap>
+bool triangles_by_index(const TriangleMesh& tm, VertexIndexMap vim, std::vector<std::array<std::size_t, 3> >& out)
+{
+  out.clear();
+  out.reserve(static_cast<std::size_t>(num_faces(tm)));
+  for(auto f : faces(tm)) {
+    std::array<std::size_t, 3> t{{0, 0, 0}};
+    std::size_t k = 0;
+    for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
+      if(k == 3) return false;
+      t[k++] = static_cast<std::size_t>(get(vim, v));
+    }
+    if(k != 3) return false;
+    out.push_back(t);
+  }
+  return true;
+}
+
 } // namespace internal
 /// \endcond
 
@@ -222,20 +242,9 @@ public:
   template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
   void set_connectivity(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
   {
-    auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
     std::vector<Triangle> triangles;
-    triangles.reserve(num_faces(tm));
-    for(auto f : faces(tm)) {
-      Triangle t;
-      std::size_t k = 0;
-      for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
-        if(k == 3) { k = 4; break; }
-        t[k++] = static_cast<std::size_t>(get(vim, v));
-      }
-      if(k != 3)
-        throw Invalid_input_error("Mesh_sequence: the mesh has a face that is not a triangle");
-      triangles.push_back(t);
-    }
+    if(!internal::triangles_by_index(tm, CGAL::get_initialized_vertex_index_map(tm, np), triangles))
+      throw Invalid_input_error("Mesh_sequence: the mesh has a face that is not a triangle");
     *this = Mesh_sequence(num_vertices(tm), std::move(triangles));
   }
 

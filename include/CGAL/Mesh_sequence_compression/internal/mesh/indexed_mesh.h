@@ -9,6 +9,7 @@
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_MESH_INDEXED_MESH_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_MESH_INDEXED_MESH_H
 
+#include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
 #include <CGAL/Mesh_sequence_compression/internal/mesh/vertex_adjacency.h>
 
@@ -220,13 +221,7 @@ void build_indexed_mesh(const TriangleMesh& tm, VertexPointMap vpm, const GeomTr
   }
 
   std::vector<Indexed_mesh::Triangle> triangles;
-  triangles.reserve(static_cast<std::size_t>(num_faces(tm)));
-  for(auto f : faces(tm)) {
-    Indexed_mesh::Triangle t{{0, 0, 0}};
-    std::size_t k = 0;
-    for(vertex_descriptor v : vertices_around_face(halfedge(f, tm), tm)) t[k++] = out.index(v);
-    triangles.push_back(t);
-  }
+  triangles_by_index(tm, out.vertex_index_map, triangles); // all triangles: checked above
   if(with_adjacency)
     out.build(std::move(points), std::move(triangles));
   else

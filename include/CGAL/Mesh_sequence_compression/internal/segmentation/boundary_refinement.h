@@ -11,6 +11,7 @@
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SEGMENTATION_BOUNDARY_REFINEMENT_H
 
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/reeb_graph_construction.h>
+#include <CGAL/Mesh_sequence_compression/internal/segmentation/segmentation_defaults.h>
 #include <CGAL/Mesh_sequence_compression/internal/mesh/indexed_mesh.h>
 
 #include <algorithm>
@@ -27,9 +28,9 @@ namespace internal {
 
 struct Concavity_refinement_options
 {
-  std::size_t steps = 10;       // candidate levels on each side of mu_c
+  std::size_t steps = Segmentation_defaults::number_of_refinement_steps; // candidate levels on each side of mu_c
   double window = 0.5;          // half-width of the search window, in widths of the narrower node
-  double sigma = 0.05;          // Gaussian width, in normalised arc length
+  double sigma = Segmentation_defaults::concavity_smoothing;            // Gaussian width, in normalised arc length
   std::size_t max_shrinks = 4;  // window halvings allowed to isolate a boundary
 };
 
@@ -228,7 +229,7 @@ refine_boundaries_by_concavity(const Indexed_mesh& m, const std::vector<double>&
       }
       if(isolated) break;
     }
-    if(!isolated || !(d > 0)) continue;
+    if(!isolated || !(d > 0) || opt.steps == 0) continue; // no candidate level besides mu_c
     std::sort(region.begin(), region.end());
     energy.set_region(region);
     const double h = d / double(opt.steps);

@@ -11,6 +11,7 @@
 #include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
 #include <CGAL/Mesh_sequence_compression/internal/motion_model/affine_fit.h>
 #include <CGAL/Mesh_sequence_compression/internal/mesh/indexed_mesh.h>
+#include <CGAL/Mesh_sequence_compression/internal/segmentation/segmentation_defaults.h>
 
 #include <CGAL/Union_find.h>
 
@@ -71,7 +72,8 @@ inline bool removal_keeps_connected(const Indexed_mesh& m, const std::vector<std
 // after `max_iterations`.
 inline Motion_refinement_result refine_by_motion(const Indexed_mesh& m, const Mesh_sequence& seq,
                                                  std::vector<std::size_t>& label, std::size_t number_of_clusters,
-                                                 std::size_t max_iterations = 100, std::size_t min_cluster_size = 4)
+                                                 std::size_t max_iterations = Segmentation_defaults::max_motion_iterations,
+                                                 std::size_t min_cluster_size = 4)
 {
   Motion_refinement_result result;
   const std::size_t V = m.number_of_vertices(), F = seq.number_of_frames(), K = number_of_clusters;
