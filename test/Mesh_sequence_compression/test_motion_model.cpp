@@ -9,7 +9,7 @@
 #include "grid_mesh.h"
 
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
-#include <CGAL/Mesh_sequence_compression/internal/motion_model/affine_fit.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/affine_fit.h>
 #include <CGAL/Mesh_sequence_compression/internal/motion_model/key_vector_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/motion_model/motion_model.h>
 

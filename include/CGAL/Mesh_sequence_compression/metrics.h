@@ -9,7 +9,7 @@
 
 #include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
-#include <CGAL/Mesh_sequence_compression/internal/motion_model/affine_fit.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/affine_fit.h>
 
 #include <algorithm>
 #include <array>

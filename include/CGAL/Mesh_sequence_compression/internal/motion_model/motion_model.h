@@ -13,7 +13,7 @@
 
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
 #include <CGAL/Mesh_sequence_compression/internal/entropy_coding/Range_coder.h>
-#include <CGAL/Mesh_sequence_compression/internal/motion_model/affine_fit.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/affine_fit.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/stream_header.h>
 #include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/chunk_index.h>

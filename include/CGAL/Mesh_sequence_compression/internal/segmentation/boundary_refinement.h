@@ -3,9 +3,9 @@
 //
 // Boundary refinement of the Reeb-graph segmentation by concavity (eq. 2 of Hachani et
 // al.): each boundary between two Reeb nodes is a level set mu = mu_c; it is moved to a
-// nearby level mu' whose level curve runs along the deepest concavity of the surface, the
-// concavity of a curve being the minimum of its K_min profile smoothed by a Gaussian along
-// normalised arc length.
+// nearby level mu' whose level curve runs along the most concave part of the surface, the
+// concavity of a curve being the arc-length mean of its K_min profile (smoothed by a
+// Gaussian along normalised arc length first, which leaves a mean unchanged).
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SEGMENTATION_BOUNDARY_REFINEMENT_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SEGMENTATION_BOUNDARY_REFINEMENT_H

@@ -9,7 +9,7 @@
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SEGMENTATION_MOTION_REFINEMENT_H
 
 #include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
-#include <CGAL/Mesh_sequence_compression/internal/motion_model/affine_fit.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/affine_fit.h>
 #include <CGAL/Mesh_sequence_compression/internal/mesh/indexed_mesh.h>
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/segmentation_defaults.h>
 

@@ -1,22 +1,12 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The smallest eigenpairs of L phi = lambda M phi (L cotangent stiffness, M lumped mass),
-// solved one connected component at a time: the operator is block diagonal, and each block
-// has exactly one zero eigenvalue (the constant), which we set exactly instead of asking an
-// iterative solver to resolve a null space of unknown dimension.
-//  - a small component (or one for which most eigenpairs are wanted) gets a dense solve;
-//  - a large one from which many eigenpairs are wanted gets spectrum slicing: windows of
-//    about 50 eigenpairs, each a shift-invert Lanczos run around its own shift with its own
-//    sparse LDL^T of L - s M, run in parallel; the inertia of the factorizations (Sylvester)
-//    counts the eigenvalues below each shift exactly, which proves the stitched result
-//    complete and free of duplicates (else: the single-window solve below);
-//  - otherwise, Spectra's SymGEigsShiftSolver in shift-invert mode, with one sparse LDL^T
-//    factorization of L - sigma M (sigma < 0, so the matrix is positive definite) reused by
-//    every iteration and by any later solve of the same component.
-// Eigenpairs are shared among components so that the result is the N smallest of the whole
-// mesh: a first share in proportion to area (Weyl's law), then more for a component whose
-// computed eigenpairs were all selected below the global cut.
+// The smallest eigenpairs of L phi = lambda M phi (L cotangent stiffness, M lumped mass), one
+// connected component at a time (each block has exactly one zero eigenvalue, set exactly):
+// dense for small components, spectrum slicing for many eigenpairs of a large one, else
+// Spectra's shift-invert solver; eigenpairs are shared among components so that the result is
+// the N smallest of the whole mesh. The choices and their figures: the manual, "Diffusion
+// distance".
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SPECTRAL_LAPLACE_BELTRAMI_SPECTRUM_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SPECTRAL_LAPLACE_BELTRAMI_SPECTRUM_H

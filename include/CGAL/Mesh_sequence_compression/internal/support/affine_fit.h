@@ -4,8 +4,8 @@
 // Least-squares affine motion of a vertex set (eq. 3 of Hachani et al.): the 3x4 matrix A
 // minimising sum_v |A [x_v; 1] - y_v|^2, x the reference positions, y a frame's positions.
 
-#ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_MOTION_MODEL_AFFINE_FIT_H
-#define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_MOTION_MODEL_AFFINE_FIT_H
+#ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SUPPORT_AFFINE_FIT_H
+#define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SUPPORT_AFFINE_FIT_H
 
 #include <Eigen/Dense>
 
@@ -100,4 +100,4 @@ private:
 } // namespace Mesh_sequence_compression
 } // namespace CGAL
 
-#endif // CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_MOTION_MODEL_AFFINE_FIT_H
+#endif // CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SUPPORT_AFFINE_FIT_H
