@@ -75,12 +75,12 @@ void run(const std::string& name, const Surface_mesh& sm, const MSC::Mesh_sequen
     try {
       if(r == 0) {
         CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-          sm, MSC::parameters::target_bpvf(rates[r], MSC::parameters::number_of_clusters(clusters)));
+          sm, MSC::parameters::target_bpvf(rates[r]).number_of_clusters(clusters));
         s = encoder.encode(seq, os);
       } else {
         // Surface_mesh vertex indices convert to std::size_t: a vector-backed map works.
         CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-          sm, MSC::parameters::target_bpvf(rates[r], MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters_of))));
+          sm, MSC::parameters::target_bpvf(rates[r]).vertex_cluster_map(CGAL::make_property_map(clusters_of)));
         s = encoder.encode(seq, os);
       }
     } catch(const MSC::Invalid_input_error& e) {

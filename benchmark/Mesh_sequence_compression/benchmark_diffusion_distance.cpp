@@ -77,7 +77,7 @@ Result single_window(const Mesh& tm, unsigned int n)
     triangles.push_back(t);
   }
   MSCI::Laplace_beltrami_matrices lb = MSCI::assemble_laplace_beltrami(points, triangles, K());
-  MSCI::Sparse_component_solver solver(std::move(lb.stiffness), std::move(lb.mass));
+  MSCI::Sparse_component_solver solver(std::move(lb.stiffness), std::move(lb.mass), MSCI::default_number_of_threads());
   const MSCI::Component_eigenpairs e = solver.solve_single_window(Eigen::Index(n));
   Result r{double(points.size()), 0, 0, 0, e.values.size() > 1 ? e.values[1] : 0., 1};
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -124,12 +124,11 @@ int main(int argc, char** argv)
     std::ostringstream os;
     MSC::Mesh_sequence_encoding_statistics s;
     if(clusters.empty()) {
-      CGAL::Mesh_sequence_encoder<Mesh> encoder(sm, MSC::parameters::target_bpvf(6.0, MSC::parameters::lossless(lossless)));
+      CGAL::Mesh_sequence_encoder<Mesh> encoder(sm, MSC::parameters::target_bpvf(6.0).lossless(lossless));
       s = encoder.encode(seq, os);
     } else {
       CGAL::Mesh_sequence_encoder<Mesh> encoder(
-        sm, MSC::parameters::target_bpvf(6.0, MSC::parameters::lossless(
-                                                lossless, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters)))));
+        sm, MSC::parameters::target_bpvf(6.0).lossless(lossless).vertex_cluster_map(CGAL::make_property_map(clusters)));
       s = encoder.encode(seq, os);
     }
     const std::string str = os.str();

@@ -141,7 +141,7 @@ int main(int argc, char** argv)
 
     std::ostringstream os;
     CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-      sm, MSC::parameters::target_bpvf(bpvf, MSC::parameters::number_of_clusters(clusters)));
+      sm, MSC::parameters::target_bpvf(bpvf).number_of_clusters(clusters));
     const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(seq, os);
     const std::string bytes = os.str();
 

@@ -87,7 +87,7 @@ int main(int argc, char** argv)
     const double geo_seconds = geo.statistics().seconds_total;
     if(s.name == "dance") dance_geometric = geo_seconds;
 
-    const Segmentation seg(tm, MSC::parameters::number_of_clusters(clusters, MSC::parameters::animation_frames(std::cref(seq))));
+    const Segmentation seg(tm, MSC::parameters::number_of_clusters(clusters).animation_frames(std::cref(seq)));
     const Segmentation::Statistics& st = seg.statistics();
     const double geometric = st.seconds_total - st.seconds_motion_refinement;
     std::printf("%-17s %6zu %5zu %4zu %4zu | %11.4e %11.4e %11.4e | %5zu %5zu | %7.3f %7.3f %7.3f %7.3f %7.3f\n",

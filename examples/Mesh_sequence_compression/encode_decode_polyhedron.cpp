@@ -49,7 +49,7 @@ int main()
 
   try {
     CGAL::Mesh_sequence_encoder<Polyhedron> encoder(
-      mesh, MSC::parameters::target_bpvf(4.0, MSC::parameters::vertex_cluster_map(boost::make_assoc_property_map(cluster))));
+      mesh, MSC::parameters::target_bpvf(4.0).vertex_cluster_map(boost::make_assoc_property_map(cluster)));
     std::stringstream stream;
     const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(frames, stream);
     std::cout << s.bytes << " bytes, " << s.bpvf << " bpvf, " << s.number_of_clusters << " clusters, KG "

@@ -42,7 +42,7 @@ int main(int argc, char** argv)
   try {
     // Encode: 30 clusters found by the Reeb-graph segmentation, 6 bits per vertex per frame.
     CGAL::Mesh_sequence_encoder<Mesh> encoder(
-      reference, MSC::parameters::target_bpvf(6.0, MSC::parameters::number_of_clusters(30u)));
+      reference, MSC::parameters::target_bpvf(6.0).number_of_clusters(30u));
     std::ofstream out(file, std::ios::binary);
     const MSC::Mesh_sequence_encoding_statistics s = encoder.encode_meshes(frames, out);
     out.close();

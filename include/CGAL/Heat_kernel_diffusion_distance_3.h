@@ -123,6 +123,12 @@ public:
   ///     \cgalParamExtra{Scale-aware: scaling the mesh by \f$s\f$ scales the default by \f$s^2\f$, and with
   ///                     \f$t\f$ scaled by \f$s^2\f$, \f$d_t^2\f$, \f$k_t\f$ and \f$E_t\f$ are divided by \f$s^2\f$.}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_threads}
+  ///     \cgalParamDescription{how many threads the eigensolver may use (`Mesh_sequence_compression::parameters::number_of_threads()`);
+  ///                           the eigenpairs do not depend on it}
+  ///     \cgalParamType{`unsigned int`}
+  ///     \cgalParamDefault{that of `Mesh_sequence_compression::parameters::number_of_threads()`}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{vertex_point_map}
   ///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
   ///     \cgalParamType{`VertexPointMap`}
@@ -201,7 +207,8 @@ public:
       triangles.push_back(t);
     }
 
-    initialize(points, triangles, gt, static_cast<std::size_t>(requested));
+    initialize(points, triangles, gt, static_cast<std::size_t>(requested),
+               Mesh_sequence_compression::internal::number_of_threads(np));
 
     if(parameters::is_default_parameter<NamedParameters, msc_np::diffusion_time_t>::value)
       m_time = default_diffusion_time();
@@ -341,13 +348,13 @@ public:
 private:
   void initialize(const std::vector<typename Geom_traits::Point_3>& points,
                   const std::vector<std::array<std::size_t, 3> >& triangles,
-                  const Geom_traits& gt, std::size_t requested)
+                  const Geom_traits& gt, std::size_t requested, unsigned threads)
   {
     namespace msci = Mesh_sequence_compression::internal;
     msci::Laplace_beltrami_matrices lb = msci::assemble_laplace_beltrami(points, triangles, gt);
     m_floored = lb.number_of_floored_triangles;
     const std::size_t nc = msci::vertex_connected_components(points.size(), triangles, m_component);
-    m_spectrum = msci::compute_laplace_beltrami_spectrum(lb.stiffness, lb.mass, m_component, nc, requested);
+    m_spectrum = msci::compute_laplace_beltrami_spectrum(lb.stiffness, lb.mass, m_component, nc, requested, threads);
   }
 
   void update_eccentricities()

@@ -24,7 +24,6 @@
 #include <iterator>
 #include <ostream>
 #include <string>
-#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -137,6 +136,12 @@ public:
   ///     \cgalParamDescription{passed to the segmentation (diffusion distance)}
   ///     \cgalParamDefault{that of `CGAL::Heat_kernel_diffusion_distance_3`}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_threads}
+  ///     \cgalParamDescription{how many threads the encoder (residual chunks, lossless planning) and the
+  ///                           segmentation's eigensolver may use; the stream does not depend on it}
+  ///     \cgalParamType{`unsigned int`}
+  ///     \cgalParamDefault{that of `Mesh_sequence_compression::parameters::number_of_threads()`}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{progress_callback}
   ///     \cgalParamDescription{called as `callback(stage, fraction)` as the encoding proceeds}
   ///     \cgalParamType{a callable convertible to `std::function<void(const char*, double)>`}
@@ -181,8 +186,7 @@ public:
     settings_.lossless = bool(choose_parameter(get_parameter(np, MSC::internal_np::lossless), false));
     settings_.progress = choose_parameter(get_parameter(np, MSC::internal_np::progress_callback),
                                           std::function<void(const char*, double)>());
-    const unsigned hw = std::thread::hardware_concurrency();
-    settings_.threads = hw == 0 ? 1u : (std::min)(hw, 4u);
+    settings_.threads = MSC::internal::number_of_threads(np);
 
     const auto cluster_map = get_parameter(np, MSC::internal_np::vertex_cluster_map);
     if constexpr(!std::is_same<std::decay_t<decltype(cluster_map)>, CGAL::internal_np::Param_not_found>::value) {

@@ -80,7 +80,7 @@ std::string encode_with(const MSC::Mesh_sequence& seq, const std::vector<std::si
 {
   const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
   CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-    sm, MSC::parameters::target_bpvf(bpvf, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters))));
+    sm, MSC::parameters::target_bpvf(bpvf).vertex_cluster_map(CGAL::make_property_map(clusters)));
   std::ostringstream os;
   const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(seq, os);
   if(stats) *stats = s;
@@ -141,8 +141,7 @@ std::string encode_lossless(const MSC::Mesh_sequence& seq, const std::vector<std
 {
   const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
   CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-    sm, MSC::parameters::lossless(true, MSC::parameters::target_bpvf(
-                                          0.01, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters)))));
+    sm, MSC::parameters::lossless(true).target_bpvf(0.01).vertex_cluster_map(CGAL::make_property_map(clusters)));
   std::ostringstream os;
   const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(seq, os);
   if(stats) *stats = s;
@@ -255,7 +254,7 @@ MSC_TEST_CASE("Surface_mesh, Polyhedron_3 with another kernel, point ranges and 
   auto cmap = boost::make_function_property_map<boost::graph_traits<Polyhedron>::vertex_descriptor>(
     [&](boost::graph_traits<Polyhedron>::vertex_descriptor v) { return by_index[get(vim, v)]; });
   CGAL::Mesh_sequence_encoder<Polyhedron> encoder(
-    poly, MSC::parameters::target_bpvf(6.0, MSC::parameters::vertex_cluster_map(cmap)));
+    poly, MSC::parameters::target_bpvf(6.0).vertex_cluster_map(cmap));
   std::ostringstream a;
   encoder.encode(seq, a);
   MSC_CHECK(a.str() == reference);
@@ -308,7 +307,7 @@ MSC_TEST_CASE("bad input: vertex count mismatch, NaN, zero or one frame, non-tri
   const std::vector<std::size_t> clusters = octant_clusters(seq);
   const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
   CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-    sm, MSC::parameters::target_bpvf(6.0, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters))));
+    sm, MSC::parameters::target_bpvf(6.0).vertex_cluster_map(CGAL::make_property_map(clusters)));
   std::ostringstream os;
   // Frame size mismatch.
   const MSC::Mesh_sequence other = MSC::examples::make_sample_sequence(2, 3);
@@ -335,7 +334,7 @@ MSC_TEST_CASE("bad input: vertex count mismatch, NaN, zero or one frame, non-tri
       huge.append_frame(static_cast<const double*>(xyz.data()));
     }
     CGAL::Mesh_sequence_encoder<Surface_mesh> rich(
-      sm, MSC::parameters::target_bpvf(12.0, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters))));
+      sm, MSC::parameters::target_bpvf(12.0).vertex_cluster_map(CGAL::make_property_map(clusters)));
     if(big < 1e39) {
       std::ostringstream out;
       rich.encode(huge, out);
@@ -667,13 +666,42 @@ MSC_TEST_CASE("the default segmentation runs when no cluster map is given")
   const MSC::Mesh_sequence seq = MSC::examples::make_sample_sequence(3, 12);
   const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
   CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-    sm, MSC::parameters::target_bpvf(8.0, MSC::parameters::number_of_clusters(7u)));
+    sm, MSC::parameters::target_bpvf(8.0).number_of_clusters(7u));
   std::ostringstream os;
   std::vector<std::string> stages;
   const auto s = encoder.encode(seq, os);
   MSC_CHECK(s.number_of_clusters == 7);
   MSC_CHECK(CGAL::Mesh_sequence_decoder(to_bytes(os.str())).number_of_clusters() == 7);
   MSC_CHECK(within_window(s.bpvf, 8.0));
+}
+
+MSC_TEST_CASE("the stream does not depend on number_of_threads, lossy (default segmentation) and lossless")
+{
+  const MSC::Mesh_sequence& seq = sample(); // 48 frames of 642 vertices: several residual chunks
+  const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
+  auto encode = [&](const auto& np, const MSC::Mesh_sequence& frames) {
+    CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(sm, np);
+    std::ostringstream os;
+    encoder.encode(frames, os);
+    return os.str();
+  };
+  const std::string lossy1 = encode(MSC::parameters::number_of_threads(1u).target_bpvf(6.0).number_of_clusters(8u), seq);
+  const std::string lossy3 = encode(MSC::parameters::target_bpvf(6.0).number_of_clusters(8u).number_of_threads(3u), seq);
+  MSC_CHECK(!lossy1.empty() && lossy1 == lossy3);
+  // a chain started by CGAL's parameters, ours appended with the two-argument form
+  const std::string lossy_cgal = encode(
+    MSC::parameters::number_of_threads(
+      2u, MSC::parameters::target_bpvf(6.0, MSC::parameters::number_of_clusters(8u, CGAL::parameters::vertex_point_map(
+                                                                                      get(CGAL::vertex_point, sm))))),
+    seq);
+  MSC_CHECK(lossy_cgal == lossy1);
+
+  const MSC::Mesh_sequence f32 = to_float32(seq);
+  const std::vector<std::size_t> clusters = octant_clusters(seq);
+  const auto cluster_map = CGAL::make_property_map(clusters);
+  const std::string lossless1 = encode(MSC::parameters::lossless(true).vertex_cluster_map(cluster_map).number_of_threads(1u), f32);
+  const std::string lossless3 = encode(MSC::parameters::number_of_threads(3u).lossless(true).vertex_cluster_map(cluster_map), f32);
+  MSC_CHECK(!lossless1.empty() && lossless1 == lossless3);
 }
 
 // ------------------------------------------------------------------- shared data
@@ -695,7 +723,7 @@ MSC_TEST_CASE("data/rate control and round trips on the shared sequences, 2 to 1
         s = encoder.encode(seq, os);
       } else {
         CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-          sm, MSC::parameters::target_bpvf(target, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters))));
+          sm, MSC::parameters::target_bpvf(target).vertex_cluster_map(CGAL::make_property_map(clusters)));
         s = encoder.encode(seq, os);
       }
       const CGAL::Mesh_sequence_decoder decoder(to_bytes(os.str()));
@@ -732,7 +760,7 @@ MSC_TEST_CASE("data/lossless round trips of the shared sequences are bit-exact a
       clusters[v] = (p[0] > 0 ? 1 : 0) + (p[1] > 0 ? 2 : 0) + (p[2] > 0 ? 4 : 0);
     }
     CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-      sm, MSC::parameters::lossless(true, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters))));
+      sm, MSC::parameters::lossless(true).vertex_cluster_map(CGAL::make_property_map(clusters)));
     std::ostringstream os;
     encoder.encode(seq, os);
     const CGAL::Mesh_sequence_decoder decoder(to_bytes(os.str()));

@@ -365,7 +365,8 @@ MSC_TEST_CASE("sphere/spectrum_slicing_matches_dense_and_single_window")
     // multiple sub-clusters (cubic symmetry), with a shift between two of them
     for(int i : {11, 44, 54}) MSC_REQUIRE(ev[i + 1] - ev[i] > 1e-6 * ev[i] && ev[i + 1] - ev[i] < 0.05 * ev[i]);
     const std::vector<double> shifts = {0.5 * (ev[11] + ev[12]), 0.5 * (ev[44] + ev[45]), 0.5 * (ev[54] + ev[55])};
-    MSCI::Sparse_component_solver solver{Eigen::SparseMatrix<double>(lb.stiffness), Eigen::VectorXd(lb.mass)};
+    MSCI::Sparse_component_solver solver{Eigen::SparseMatrix<double>(lb.stiffness), Eigen::VectorXd(lb.mass),
+                                         MSCI::default_number_of_threads()};
     MSCI::Component_eigenpairs sliced;
     MSC_REQUIRE(solver.solve_sliced(60, sliced, shifts)); // the sliced path itself, not its fallback
     MSC_REQUIRE(sliced.values.size() == 60);
@@ -386,7 +387,8 @@ MSC_TEST_CASE("sphere/spectrum_slicing_matches_dense_and_single_window")
   { // icosphere, 2562 vertices, 100 pairs, shifts placed automatically (2 windows); exact
     // multiplicities 3, 4, 5 from the icosahedral symmetry, against the single-window solve
     const MSCI::Laplace_beltrami_matrices lb = matrices(msc_test::icosphere(4));
-    MSCI::Sparse_component_solver solver{Eigen::SparseMatrix<double>(lb.stiffness), Eigen::VectorXd(lb.mass)};
+    MSCI::Sparse_component_solver solver{Eigen::SparseMatrix<double>(lb.stiffness), Eigen::VectorXd(lb.mass),
+                                         MSCI::default_number_of_threads()};
     MSCI::Component_eigenpairs sliced;
     MSC_REQUIRE(solver.solve_sliced(100, sliced));
     const MSCI::Component_eigenpairs single = solver.solve_single_window(100);
@@ -436,6 +438,9 @@ MSC_TEST_CASE("models/surface_mesh_polyhedron_and_kernels_agree")
   const auto vpm = get(CGAL::vertex_point, sm);
   const Diffusion e(sm, MSCP::number_of_eigenpairs(30, CGAL::parameters::vertex_point_map(vpm).geom_traits(K())));
   MSC_CHECK(e.eigenvalues() == a.eigenvalues());
+  // the same through a flat chain, on one thread
+  const Diffusion e1(sm, MSCP::number_of_eigenpairs(30).vertex_point_map(vpm).geom_traits(K()).number_of_threads(1u));
+  MSC_CHECK(e1.eigenvalues() == a.eigenvalues());
 
   // free functions = class
   auto dist = sm.add_property_map<Mesh::Vertex_index, double>("v:dist", 0.).first;

@@ -94,6 +94,69 @@ MSC_TEST_CASE("parameters/cgal_then_ours")
   MSC_CHECK(choose_parameter(get_parameter(CGAL::parameters::default_values(), MSC::internal_np::lossless), true));
 }
 
+MSC_TEST_CASE("parameters/flat_chains_in_any_order")
+{
+  using MSC::parameters::choose_parameter;
+  using MSC::parameters::get_parameter;
+  const Surface_mesh sm;
+  const auto vpm = get(CGAL::vertex_point, sm);
+  const auto vim = get(CGAL::vertex_index, sm);
+  const auto a = MSC::parameters::number_of_clusters(30u).target_bpvf(4.0).vertex_point_map(vpm).lossless(true)
+                   .number_of_threads(3u);
+  const auto b = MSC::parameters::vertex_point_map(vpm).lossless(true).geom_traits(K()).number_of_threads(3u)
+                   .vertex_index_map(vim).number_of_clusters(30u).target_bpvf(4.0);
+  const auto c = MSC::parameters::number_of_threads(3u).number_of_clusters(30u).lossless(true).target_bpvf(4.0)
+                   .vertex_point_map(vpm);
+  auto check = [&](const auto& np) {
+    MSC_CHECK(choose_parameter(get_parameter(np, MSC::internal_np::number_of_clusters), 0u) == 30u);
+    MSC_CHECK(choose_parameter(get_parameter(np, MSC::internal_np::target_bpvf), 0.0) == 4.0);
+    MSC_CHECK(choose_parameter(get_parameter(np, MSC::internal_np::lossless), false));
+    MSC_CHECK(choose_parameter(get_parameter(np, MSC::internal_np::number_of_threads), 0u) == 3u);
+    MSC_CHECK(MSC::internal::number_of_threads(np) == 3u);
+    MSC_CHECK(choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), 0) == vpm);
+    MSC_CHECK(CGAL::parameters::get_parameter_reference(np, MSC::internal_np::lossless));
+    // absent: the default
+    MSC_CHECK(choose_parameter(get_parameter(np, MSC::internal_np::diffusion_time), -1.0) == -1.0);
+    MSC_CHECK(choose_parameter(get_parameter(np, MSC::internal_np::reference_quantization_bits), 12u) == 12u);
+    typedef std::decay_t<decltype(np)> NP;
+    MSC_CHECK((!CGAL::parameters::is_default_parameter<NP, MSC::internal_np::target_bpvf_t>::value));
+    MSC_CHECK((CGAL::parameters::is_default_parameter<NP, MSC::internal_np::refine_boundaries_t>::value));
+    // CGAL's helpers read our chains
+    MSC_CHECK((std::is_same<typename CGAL::GetVertexPointMap<Surface_mesh, NP>::const_type, std::decay_t<decltype(vpm)> >::value));
+  };
+  check(a);
+  check(b);
+  check(c);
+  MSC_CHECK((std::is_same<decltype(get_parameter(b, CGAL::internal_np::vertex_index)), std::decay_t<decltype(vim)> >::value));
+  MSC_CHECK((std::is_same<decltype(get_parameter(a, CGAL::internal_np::vertex_index)), CGAL::internal_np::Param_not_found>::value));
+  MSC_CHECK((std::is_same<decltype(get_parameter(c, CGAL::internal_np::geom_traits)), CGAL::internal_np::Param_not_found>::value));
+  // CGAL parameters that are not members of our chains still append (the chain is then CGAL's)
+  const auto d = a.number_of_iterations(5);
+  MSC_CHECK(choose_parameter(get_parameter(d, CGAL::internal_np::number_of_iterations), 0) == 5);
+  MSC_CHECK(choose_parameter(get_parameter(d, MSC::internal_np::number_of_clusters), 0u) == 30u);
+  // the thread count: at least 1, by default the hardware's
+  MSC_CHECK(MSC::internal::default_number_of_threads() >= 1);
+  MSC_CHECK(MSC::internal::number_of_threads(CGAL::parameters::default_values()) == MSC::internal::default_number_of_threads());
+  MSC_CHECK(MSC::internal::number_of_threads(MSC::parameters::number_of_threads(0u)) == 1u);
+}
+
+MSC_TEST_CASE("parameters/cgal_started_chains_are_accepted")
+{
+  const MSC::Mesh_sequence sample = MSC::examples::make_sample_sequence(2, 2);
+  const Surface_mesh sm = mesh_of<Surface_mesh>(sample);
+  const auto vpm = get(CGAL::vertex_point, sm);
+  const auto vim = get(CGAL::vertex_index, sm);
+  const MSC::Mesh_sequence a(sm, CGAL::parameters::vertex_point_map(vpm).vertex_index_map(vim));
+  const MSC::Mesh_sequence b(sm, MSC::parameters::number_of_threads(1u, CGAL::parameters::vertex_point_map(vpm)));
+  const MSC::Mesh_sequence c(sm, MSC::parameters::vertex_index_map(vim).vertex_point_map(vpm));
+  MSC_CHECK(a.coordinates() == b.coordinates() && b.coordinates() == c.coordinates());
+  // the two-argument form appends to a CGAL chain and gives a CGAL chain
+  typedef CGAL::Named_function_parameters<std::decay_t<decltype(vpm)>, CGAL::internal_np::vertex_point_t> Cgal_chain;
+  static_assert(std::is_same<decltype(MSC::parameters::lossless(true, CGAL::parameters::vertex_point_map(vpm))),
+                             CGAL::Named_function_parameters<bool, MSC::internal_np::lossless_t, Cgal_chain> >::value,
+                "the append form keeps CGAL's chain type");
+}
+
 // ---------------------------------------------------------------------------- Mesh_sequence
 
 MSC_TEST_CASE("sequence/layout_and_access")

@@ -299,7 +299,7 @@ MSC_TEST_CASE("segmentation/K_honoured_and_clusters_connected")
   const Mesh& m = body();
   for(unsigned k : {1u, 2u, 3u, 7u, 13u, 30u, 100u}) {
     for(bool refine : {false, true}) {
-      const Segmentation seg(m, MSC::parameters::number_of_clusters(k, MSC::parameters::refine_boundaries(refine)));
+      const Segmentation seg(m, MSC::parameters::number_of_clusters(k).refine_boundaries(refine));
       MSC_CHECK(seg.number_of_clusters() == k);
       const std::vector<std::size_t>& label = seg.cluster_of_vertex();
       MSC_REQUIRE(label.size() == num_vertices(m));
@@ -371,7 +371,7 @@ MSC_TEST_CASE("segmentation/motion_refinement_lowers_error")
   const Mesh& m = body();
   MSC::Mesh_sequence seq(m);
   for(int f = 1; f < 12; ++f) seq.append_frame(body_pose(m, 0.9 * std::sin(0.5 * f)));
-  const Segmentation seg(m, MSC::parameters::number_of_clusters(8u, MSC::parameters::animation_frames(std::cref(seq))));
+  const Segmentation seg(m, MSC::parameters::number_of_clusters(8u).animation_frames(std::cref(seq)));
   const Segmentation::Statistics& s = seg.statistics();
   // recomputed independently of the statistics
   const double e0 = MSC::motion_compensation_error(seq, seg.unrefined_cluster_of_vertex());
@@ -396,7 +396,7 @@ MSC_TEST_CASE("segmentation/free_function")
   auto pm = m.add_property_map<Vertex, std::size_t>("v:test_cluster", 0).first;
   std::vector<Vertex> features;
   const std::size_t n = CGAL::segment_by_reeb_graph(
-    m, pm, MSC::parameters::number_of_clusters(9u, MSC::parameters::feature_points_output_iterator(std::back_inserter(features))));
+    m, pm, MSC::parameters::number_of_clusters(9u).feature_points_output_iterator(std::back_inserter(features)));
   MSC_CHECK(n == 9);
   MSC_CHECK(features.size() == 5);
   const Segmentation seg(m, MSC::parameters::number_of_clusters(9u));
@@ -480,7 +480,7 @@ MSC_TEST_CASE("data/dance_two_frames_agree")
   std::size_t i = 0;
   for(Vertex v : vertices(b)) b.point(v) = seq.point<Point>(100, i++);
   // the pure-geometry path at K = 10 (at K = 30 the agreement is lower: see the user manual)
-  const auto np = MSC::parameters::number_of_clusters(10u, MSC::parameters::refine_boundaries(false));
+  const auto np = MSC::parameters::number_of_clusters(10u).refine_boundaries(false);
   const Segmentation sa(a, np);
   const Segmentation sb(b, np);
   MSC_CHECK(sa.number_of_clusters() == 10 && sb.number_of_clusters() == 10);

@@ -74,7 +74,7 @@ public:
       Stopwatch te;
       try {
         CGAL::Mesh_sequence_encoder<Mesh> encoder(
-          sm, MSC::parameters::target_bpvf(target, MSC::parameters::vertex_cluster_map(cluster_map)));
+          sm, MSC::parameters::target_bpvf(target).vertex_cluster_map(cluster_map));
         stats = encoder.encode(seq, os);
       } catch(const MSC::Invalid_input_error& e) {
         std::cerr << "ours: target " << target << " bpvf skipped: " << e.what() << std::endl;

@@ -1,7 +1,8 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// mesh_sequence_codec encode --mesh REF --frames A.pc2 [A2.pc2 ...] -o OUT (--bpvf R | --lossless) [--clusters K] [--json]
+// mesh_sequence_codec encode --mesh REF --frames A.pc2 [A2.pc2 ...] -o OUT (--bpvf R | --lossless) [--clusters K]
+//                            [--threads N] [--json]
 // Compresses a sequence at a target rate, or losslessly (float32 coordinates bit for bit).
 
 #ifndef MESH_SEQUENCE_CODEC_ENCODE_H
@@ -18,6 +19,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 namespace mesh_sequence_codec {
@@ -30,6 +32,7 @@ inline int run_encode(int argc, char** argv)
   std::vector<std::string> frames;
   double rate = 0;
   unsigned clusters = 30, reference_bits = 12, side_bits = 12;
+  unsigned threads = MSC::internal::default_number_of_threads();
   bool as_json = false, lossless = false;
   app.add_option("--mesh", mesh, "reference mesh (OBJ/OFF/PLY): connectivity and vertex order")->required();
   app.add_option("--frames", frames, "the frames, frame 0 first: PC2 caches (concatenated) or one mesh file per frame")
@@ -43,6 +46,8 @@ inline int run_encode(int argc, char** argv)
   app.add_option("--clusters", clusters, "number of clusters of the segmentation (default 30)");
   app.add_option("--reference-bits", reference_bits, "quantization bits of frame 0 (default 12)");
   app.add_option("--side-bits", side_bits, "quantization bits of transforms and weights (default 12)");
+  app.add_option("--threads", threads, "number of threads (default: the hardware's; the output does not depend on it)")
+    ->check(CLI::Range(1u, std::numeric_limits<unsigned>::max()));
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
     if(!lossless && bpvf_option->count() == 0)
@@ -61,10 +66,13 @@ inline int run_encode(int argc, char** argv)
         std::fflush(stderr);
       };
     CGAL::Mesh_sequence_encoder<Mesh> encoder(
-      sm, MSC::parameters::target_bpvf(rate, MSC::parameters::number_of_clusters(
-        clusters, MSC::parameters::reference_quantization_bits(
-          reference_bits, MSC::parameters::side_information_quantization_bits(
-            side_bits, MSC::parameters::lossless(lossless, MSC::parameters::progress_callback(progress)))))));
+      sm, MSC::parameters::target_bpvf(rate)
+            .number_of_clusters(clusters)
+            .reference_quantization_bits(reference_bits)
+            .side_information_quantization_bits(side_bits)
+            .lossless(lossless)
+            .number_of_threads(threads)
+            .progress_callback(progress));
     std::ostringstream os;
     MSC::Mesh_sequence_encoding_statistics s;
     try {

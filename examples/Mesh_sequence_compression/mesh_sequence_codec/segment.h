@@ -103,9 +103,9 @@ inline int run_segment(int argc, char** argv)
       seq = MSC::Mesh_sequence(tm);
     }
     const Stopwatch clock;
-    const auto np = MSC::parameters::number_of_clusters(clusters, MSC::parameters::number_of_eigenpairs(eigenpairs,
-                      MSC::parameters::refine_boundaries(!no_refine)));
-    const Segmentation seg = with_frames ? Segmentation(tm, MSC::parameters::animation_frames(std::cref(seq), np))
+    const auto np =
+      MSC::parameters::number_of_clusters(clusters).number_of_eigenpairs(eigenpairs).refine_boundaries(!no_refine);
+    const Segmentation seg = with_frames ? Segmentation(tm, np.animation_frames(std::cref(seq)))
                                          : Segmentation(tm, np);
     const double seconds = clock.seconds();
     const Segmentation::Statistics& s = seg.statistics();

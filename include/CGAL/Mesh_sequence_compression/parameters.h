@@ -1,16 +1,17 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Named parameters of the Mesh_sequence_compression package. They are CGAL named
-// parameters (`CGAL::Named_function_parameters`), so they chain with CGAL's own
-// (`vertex_point_map`, `vertex_index_map`, `geom_traits`, ...) in both orders:
+// Named parameters of the Mesh_sequence_compression package. A chain started by one of
+// ours reads flat, like CGAL's, and may hold CGAL's parameters too (the ones the package
+// reads are members of the chain: `vertex_point_map`, `vertex_index_map`, `face_index_map`,
+// `geom_traits`):
 //
 //   namespace MSC = CGAL::Mesh_sequence_compression;
-//   MSC::parameters::number_of_clusters(30).vertex_point_map(vpm);                 // ours first
-//   MSC::parameters::number_of_clusters(30, CGAL::parameters::vertex_point_map(vpm)); // CGAL's first
+//   MSC::parameters::number_of_clusters(30).target_bpvf(4.).vertex_point_map(vpm);
+//   MSC::parameters::vertex_point_map(vpm).lossless(true);
 //
-// CGAL's member chaining (`.vertex_point_map(...)`) cannot be extended from outside
-// CGAL, so our parameters are appended with the two-argument form instead.
+// Chains started by `CGAL::parameters::...` are accepted everywhere too; ours are appended to
+// them with the two-argument form, `MSC::parameters::lossless(true, CGAL::parameters::vertex_point_map(vpm))`.
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_PARAMETERS_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_PARAMETERS_H
@@ -18,11 +19,15 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <algorithm>
+#include <thread>
+
 namespace CGAL {
 namespace Mesh_sequence_compression {
 
 /// \cond SKIP_IN_MANUAL
 namespace internal_np {
+// The tags of our parameters, one a line.
 #define CGAL_MSC_NAMED_PARAMETER_TAG(NAME) enum NAME##_t { NAME };
 CGAL_MSC_NAMED_PARAMETER_TAG(number_of_eigenpairs)
 CGAL_MSC_NAMED_PARAMETER_TAG(diffusion_time)
@@ -36,13 +41,79 @@ CGAL_MSC_NAMED_PARAMETER_TAG(target_bpvf)
 CGAL_MSC_NAMED_PARAMETER_TAG(vertex_cluster_map)
 CGAL_MSC_NAMED_PARAMETER_TAG(progress_callback)
 CGAL_MSC_NAMED_PARAMETER_TAG(lossless)
+CGAL_MSC_NAMED_PARAMETER_TAG(number_of_threads)
 #undef CGAL_MSC_NAMED_PARAMETER_TAG
+
+// Our parameters, one a line: the member and free functions of each (its tag is NAME##_t above).
+#define CGAL_MSC_FOR_EACH_NAMED_PARAMETER(X) \
+  X(number_of_eigenpairs)                    \
+  X(diffusion_time)                          \
+  X(number_of_clusters)                      \
+  X(refine_boundaries)                       \
+  X(feature_points_output_iterator)          \
+  X(animation_frames)                        \
+  X(reference_quantization_bits)             \
+  X(side_information_quantization_bits)      \
+  X(target_bpvf)                             \
+  X(vertex_cluster_map)                      \
+  X(progress_callback)                       \
+  X(lossless)                                \
+  X(number_of_threads)
+
+// The CGAL parameters the package reads, one a line (function name, CGAL tag type), so that
+// our chains continue after them.
+#define CGAL_MSC_FOR_EACH_CGAL_NAMED_PARAMETER(X)                            \
+  X(vertex_point_map, CGAL::internal_np::vertex_point_t)                     \
+  X(vertex_index_map, CGAL::internal_np::vertex_index_t)                     \
+  X(face_index_map, CGAL::internal_np::face_index_t)                         \
+  X(geom_traits, CGAL::internal_np::geom_traits_t)
+
+// A link of one of our chains below its head. It is a CGAL parameter node but not a
+// `Named_function_parameters`: a chain then has exactly one `Named_function_parameters` base
+// (its head's), so `CGAL::parameters::get_parameter(const Named_function_parameters<T, Tag, Base>&, tag)`
+// and every CGAL function taking one deduce it from our derived class, also on compilers
+// without CWG 2303 (where deduction fails when several bases match).
+template <typename T, typename Tag, typename Base>
+struct Named_parameters_link : CGAL::internal_np::Named_params_impl<T, Tag, Base>
+{
+  typedef CGAL::internal_np::Named_params_impl<T, Tag, Base> base;
+  explicit Named_parameters_link(const base& b) : base(b) {}
+};
 } // namespace internal_np
 /// \endcond
 
-/// Free functions creating the named parameters of the package.
-/// Each has a one-argument form that starts a chain and a two-argument form that
-/// appends the parameter to an existing chain (CGAL's or ours).
+/// A chain of named parameters started by one of `Mesh_sequence_compression::parameters`: a
+/// `CGAL::Named_function_parameters` whose member functions append any of the package's
+/// parameters, or one of the CGAL parameters `vertex_point_map`, `vertex_index_map`,
+/// `face_index_map` and `geom_traits`, and return such a chain again. Other CGAL
+/// parameters can be appended too, with CGAL's members, after which the chain is CGAL's.
+template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
+struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
+{
+  /// \cond SKIP_IN_MANUAL
+  typedef CGAL::Named_function_parameters<T, Tag, Base> cgal_parameters;
+  typedef internal_np::Named_parameters_link<T, Tag, Base> link;
+
+  explicit Named_parameters(const T& v) : cgal_parameters(v) {}
+  Named_parameters(const T& v, const Base& b) : cgal_parameters(v, b) {}
+
+#define CGAL_MSC_NAMED_PARAMETER_MEMBER_WITH_TAG(NAME, TAG)           \
+  template <typename K>                                               \
+  Named_parameters<K, TAG, link> NAME(const K& k) const               \
+  {                                                                   \
+    return Named_parameters<K, TAG, link>(k, link(*this));            \
+  }
+#define CGAL_MSC_NAMED_PARAMETER_MEMBER(NAME) CGAL_MSC_NAMED_PARAMETER_MEMBER_WITH_TAG(NAME, internal_np::NAME##_t)
+  CGAL_MSC_FOR_EACH_NAMED_PARAMETER(CGAL_MSC_NAMED_PARAMETER_MEMBER)
+  CGAL_MSC_FOR_EACH_CGAL_NAMED_PARAMETER(CGAL_MSC_NAMED_PARAMETER_MEMBER_WITH_TAG)
+#undef CGAL_MSC_NAMED_PARAMETER_MEMBER
+#undef CGAL_MSC_NAMED_PARAMETER_MEMBER_WITH_TAG
+  /// \endcond
+};
+
+/// Free functions starting a chain of named parameters (`Named_parameters`).
+/// Each of the package's also has a two-argument form that appends it to an existing chain,
+/// CGAL's or ours, and returns a CGAL chain: `lossless(true, CGAL::parameters::vertex_point_map(vpm))`.
 namespace parameters {
 
 using CGAL::parameters::choose_parameter;
@@ -51,15 +122,16 @@ using CGAL::parameters::Default_named_parameters;
 using CGAL::parameters::get_parameter;
 
 /// \cond SKIP_IN_MANUAL
-#define CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(NAME)                                              \
+#define CGAL_MSC_NAMED_PARAMETER_START_WITH_TAG(NAME, TAG)                                           \
   template <typename K>                                                                       \
-  CGAL::Named_function_parameters<K, internal_np::NAME##_t> NAME(const K& k)                  \
+  Named_parameters<K, TAG> NAME(const K& k)                                                   \
   {                                                                                           \
-    return CGAL::Named_function_parameters<K, internal_np::NAME##_t>(k);                      \
-  }                                                                                           \
+    return Named_parameters<K, TAG>(k);                                                       \
+  }
+#define CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(NAME)                                              \
+  CGAL_MSC_NAMED_PARAMETER_START_WITH_TAG(NAME, internal_np::NAME##_t)                        \
   template <typename K, typename T, typename Tag, typename Base>                              \
-  CGAL::Named_function_parameters<K, internal_np::NAME##_t,                                   \
-                                  CGAL::Named_function_parameters<T, Tag, Base> >             \
+  CGAL::Named_function_parameters<K, internal_np::NAME##_t, CGAL::Named_function_parameters<T, Tag, Base> > \
   NAME(const K& k, const CGAL::Named_function_parameters<T, Tag, Base>& np)                  \
   {                                                                                           \
     return CGAL::Named_function_parameters<K, internal_np::NAME##_t,                          \
@@ -94,23 +166,46 @@ template <typename K> unspecified_type vertex_cluster_map(const K& k);
 template <typename K> unspecified_type progress_callback(const K& k);
 /// Whether the encoder works losslessly (a `bool`; default `false`).
 template <typename K> unspecified_type lossless(const K& k);
+/// Number of threads the encoder and the eigensolver of the diffusion distance may use (an
+/// `unsigned int`; default `std::thread::hardware_concurrency()`, and at least 1: 1 runs
+/// everything on the calling thread). Streams and results do not depend on it.
+template <typename K> unspecified_type number_of_threads(const K& k);
+/// The CGAL parameter `vertex_point_map`, starting a chain of ours.
+template <typename K> unspecified_type vertex_point_map(const K& k);
+/// The CGAL parameter `vertex_index_map`, starting a chain of ours.
+template <typename K> unspecified_type vertex_index_map(const K& k);
+/// The CGAL parameter `face_index_map`, starting a chain of ours.
+template <typename K> unspecified_type face_index_map(const K& k);
+/// The CGAL parameter `geom_traits`, starting a chain of ours.
+template <typename K> unspecified_type geom_traits(const K& k);
 #else
-CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(number_of_eigenpairs)
-CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(diffusion_time)
-CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(number_of_clusters)
-CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(refine_boundaries)
-CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(feature_points_output_iterator)
-CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(animation_frames)
-CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(reference_quantization_bits)
-CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(side_information_quantization_bits)
-CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(target_bpvf)
-CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(vertex_cluster_map)
-CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(progress_callback)
-CGAL_MSC_NAMED_PARAMETER_FUNCTIONS(lossless)
+CGAL_MSC_FOR_EACH_NAMED_PARAMETER(CGAL_MSC_NAMED_PARAMETER_FUNCTIONS)
+CGAL_MSC_FOR_EACH_CGAL_NAMED_PARAMETER(CGAL_MSC_NAMED_PARAMETER_START_WITH_TAG)
 #endif
+#undef CGAL_MSC_NAMED_PARAMETER_START_WITH_TAG
 #undef CGAL_MSC_NAMED_PARAMETER_FUNCTIONS
 
 } // namespace parameters
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// The default of `number_of_threads`, stated here only.
+inline unsigned default_number_of_threads() { return (std::max)(1u, std::thread::hardware_concurrency()); }
+
+// The value of `number_of_threads` in `np`, at least 1.
+template <typename NamedParameters>
+unsigned number_of_threads(const NamedParameters& np)
+{
+  const unsigned n = unsigned(parameters::choose_parameter(parameters::get_parameter(np, internal_np::number_of_threads),
+                                                           default_number_of_threads()));
+  return (std::max)(1u, n);
+}
+} // namespace internal
+/// \endcond
+
+#undef CGAL_MSC_FOR_EACH_NAMED_PARAMETER
+#undef CGAL_MSC_FOR_EACH_CGAL_NAMED_PARAMETER
+
 } // namespace Mesh_sequence_compression
 } // namespace CGAL
 

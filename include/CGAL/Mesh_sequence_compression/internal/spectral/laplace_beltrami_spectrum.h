@@ -184,9 +184,10 @@ constexpr Eigen::Index slice_size = 50;
 class Sparse_component_solver
 {
 public:
-  Sparse_component_solver(Eigen::SparseMatrix<double>&& stiffness, Eigen::VectorXd&& mass)
+  /// `threads`: how many threads the spectrum slices may use (at least 1).
+  Sparse_component_solver(Eigen::SparseMatrix<double>&& stiffness, Eigen::VectorXd&& mass, unsigned threads)
     : m_stiffness(std::move(stiffness)), m_mass(std::move(mass)),
-      m_op(m_stiffness, m_mass), m_bop(m_mass)
+      m_op(m_stiffness, m_mass), m_bop(m_mass), m_threads(threads)
   {
     // A small negative shift relative to the spectrum's scale (the first non-zero eigenvalue of
     // a surface of area A is of order 4 pi / A): L - sigma M is then positive definite.
@@ -271,7 +272,7 @@ public:
     {
       slices = std::vector<Spectrum_slice>(shifts.size());
       std::atomic<bool> factored(true);
-      run_in_parallel(slices.size(), [&](std::size_t j) {
+      run_in_parallel(slices.size(), m_threads, [&](std::size_t j) {
         slices[j].factor.reset(new Shifted_ldlt);
         if(!slices[j].factor->factor(m_p_stiffness, m_p_mass, m_inv_sqrt_mass, shifts[j]))
           factored = false;
@@ -334,7 +335,7 @@ public:
     for(int pass = 0; pass < 2; ++pass)
     {
       // the last window first, as the top check follows it
-      run_in_parallel(slices.size(), [&](std::size_t i) {
+      run_in_parallel(slices.size(), m_threads, [&](std::size_t i) {
         const std::size_t j = (i == 0) ? last : i - 1;
         if(slices[j].solved) return;
         solve_slice(slices[j], m_p_stiffness, m_sqrt_mass, weyl, static_cast<unsigned int>(1 + j + 1000 * pass));
@@ -363,7 +364,7 @@ public:
       // a wider window; one that did not converge or has an eigenvalue too near its shift (for
       // which the inertia is not sure) gets its shift moved by a thousandth of a window
       std::atomic<bool> factored(true);
-      run_in_parallel(slices.size(), [&](std::size_t j) {
+      run_in_parallel(slices.size(), m_threads, [&](std::size_t j) {
         if(!retry[j]) return;
         slices[j].solved = false;
         slices[j].nev += slices[j].nev / 2 + 2;
@@ -507,6 +508,7 @@ private:
   Shift_invert_ldlt m_op;
   Diagonal_mass_product m_bop;
   double m_sigma;
+  unsigned m_threads;
   // spectrum slicing, in the fill-reducing order
   std::vector<int> m_order;               // row r of the component is row m_order[r]
   Eigen::SparseMatrix<double> m_p_stiffness;
@@ -525,13 +527,14 @@ struct Laplace_beltrami_spectrum
 };
 
 /// `requested` is raised to the number of components (each one keeps its constant mode) and
-/// lowered to the number of vertices.
+/// lowered to the number of vertices. `threads` (at least 1) bounds the threads of the solve.
 inline Laplace_beltrami_spectrum
 compute_laplace_beltrami_spectrum(const Eigen::SparseMatrix<double>& stiffness,
                                   const Eigen::VectorXd& mass_in,
                                   const std::vector<std::size_t>& component,
                                   std::size_t number_of_components,
-                                  std::size_t requested)
+                                  std::size_t requested,
+                                  unsigned threads)
 {
   const std::size_t nv = component.size();
   const std::size_t nc = number_of_components;
@@ -616,7 +619,7 @@ compute_laplace_beltrami_spectrum(const Eigen::SparseMatrix<double>& stiffness,
         {
           Eigen::SparseMatrix<double> lc; Eigen::VectorXd mc;
           block(c, lc, mc);
-          sparse[c].reset(new Sparse_component_solver(std::move(lc), std::move(mc)));
+          sparse[c].reset(new Sparse_component_solver(std::move(lc), std::move(mc), threads));
         }
         pairs[c] = sparse[c]->solve(wanted[c]);
       }

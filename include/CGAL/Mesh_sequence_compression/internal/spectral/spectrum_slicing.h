@@ -49,10 +49,11 @@ namespace internal {
 /// meshes, kernels and solvers to 1e-9, which this keeps. 1e-8 saved only a few Lanczos steps.
 constexpr double lanczos_tolerance = 1e-10;
 
-/// Runs task(i) for i = 0, 1, ..., count - 1, on up to hardware_concurrency() threads, each
-/// thread taking the next index; rethrows the first exception of a task after all have ended.
+/// Runs task(i) for i = 0, 1, ..., count - 1, on up to `max_threads` threads (the calling one
+/// included), each thread taking the next index; rethrows the first exception of a task after
+/// all have ended.
 template <typename Task>
-void run_in_parallel(std::size_t count, const Task& task)
+void run_in_parallel(std::size_t count, unsigned max_threads, const Task& task)
 {
   std::atomic<std::size_t> next(0);
   std::exception_ptr error;
@@ -68,7 +69,7 @@ void run_in_parallel(std::size_t count, const Task& task)
       }
     }
   };
-  std::size_t threads = (std::min)(count, std::size_t((std::max)(1u, std::thread::hardware_concurrency())));
+  std::size_t threads = (std::min)(count, std::size_t((std::max)(1u, max_threads)));
   std::vector<std::thread> pool;
   for(std::size_t t = 1; t < threads; ++t)
   {
