@@ -122,7 +122,7 @@ using CGAL::parameters::Default_named_parameters;
 using CGAL::parameters::get_parameter;
 
 /// \cond SKIP_IN_MANUAL
-#define CGAL_MSC_NAMED_PARAMETER_START_WITH_TAG(NAME, TAG)                                           \
+#define CGAL_MSC_NAMED_PARAMETER_START_WITH_TAG(NAME, TAG)                                    \
   template <typename K>                                                                       \
   Named_parameters<K, TAG> NAME(const K& k)                                                   \
   {                                                                                           \
