@@ -124,6 +124,12 @@ public:
   ///     \cgalParamExtra{Scale-aware: scaling the mesh by \f$s\f$ scales the default by \f$s^2\f$, and with
   ///                     \f$t\f$ scaled by \f$s^2\f$, \f$d_t^2\f$, \f$k_t\f$ and \f$E_t\f$ are divided by \f$s^2\f$.}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_threads}
+  ///     \cgalParamDescription{how many threads the eigensolver may use (`Mesh_sequence_compression::parameters::number_of_threads()`);
+  ///                           the eigenpairs do not depend on it}
+  ///     \cgalParamType{`unsigned int`}
+  ///     \cgalParamDefault{that of `Mesh_sequence_compression::parameters::number_of_threads()`}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{vertex_point_map}
   ///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
   ///     \cgalParamType{`VertexPointMap`}
@@ -337,7 +343,8 @@ private:
     msci::Laplace_beltrami_matrices lb = msci::assemble_laplace_beltrami(m_mesh->kernel_points, m_mesh->triangles, gt);
     m_floored = lb.number_of_floored_triangles;
     m_spectrum = msci::compute_laplace_beltrami_spectrum(lb.stiffness, lb.mass, m_mesh->component,
-                                                         m_mesh->number_of_components, requested);
+                                                         m_mesh->number_of_components, requested,
+                                                         Mesh_sequence_compression::internal::number_of_threads(np));
     if(parameters::is_default_parameter<NamedParameters, msc_np::diffusion_time_t>::value)
       m_time = default_diffusion_time();
     else

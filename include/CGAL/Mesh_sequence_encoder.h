@@ -26,7 +26,6 @@
 #include <memory>
 #include <ostream>
 #include <string>
-#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -163,6 +162,20 @@ public:
   ///     \cgalParamDescription{passed to the segmentation}
   ///     \cgalParamDefault{that of `CGAL::Reeb_graph_segmentation`}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{quantization_rounding}
+  ///     \cgalParamDescription{rounding offset \f$o\f$ of the residual quantizer,
+  ///                           \f$n = \mathrm{sign}(r)\lfloor |r|/q + o\rfloor\f$: 1/2 rounds to nearest, less widens
+  ///                           the zero bin (a dead zone, which saves more bits than it costs in error)}
+  ///     \cgalParamType{`double` in (0, 0.5]}
+  ///     \cgalParamDefault{0.4}
+  ///     \cgalParamExtra{ignored when `lossless` is `true`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{number_of_threads}
+  ///     \cgalParamDescription{how many threads the encoder (residual chunks, lossless planning) and the
+  ///                           segmentation's eigensolver may use; the stream does not depend on it}
+  ///     \cgalParamType{`unsigned int`}
+  ///     \cgalParamDefault{that of `Mesh_sequence_compression::parameters::number_of_threads()`}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{progress_callback}
   ///     \cgalParamDescription{called as `callback(stage, fraction)` as the encoding proceeds}
   ///     \cgalParamType{a callable convertible to `std::function<void(const char*, double)>`}
@@ -207,8 +220,12 @@ public:
     settings_.lossless = bool(choose_parameter(get_parameter(np, MSC::internal_np::lossless), false));
     settings_.progress = choose_parameter(get_parameter(np, MSC::internal_np::progress_callback),
                                           std::function<void(const char*, double)>());
-    const unsigned hw = std::thread::hardware_concurrency();
-    settings_.threads = hw == 0 ? 1u : (std::min)(hw, 4u);
+    settings_.threads = MSC::internal::number_of_threads(np);
+    settings_.rounding = double(choose_parameter(get_parameter(np, MSC::internal_np::quantization_rounding),
+                                                 MSC::internal::Encoder_settings().rounding));
+    if(!(settings_.rounding > 0 && settings_.rounding <= 0.5))
+      throw MSC::Invalid_input_error("Mesh_sequence_encoder: quantization_rounding must be in (0, 0.5], got "
+                                     + std::to_string(settings_.rounding));
 
     const auto cluster_map = get_parameter(np, MSC::internal_np::vertex_cluster_map);
     if constexpr(!std::is_same<std::decay_t<decltype(cluster_map)>, CGAL::internal_np::Param_not_found>::value) {

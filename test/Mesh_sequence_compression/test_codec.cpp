@@ -81,7 +81,7 @@ std::string encode_with(const MSC::Mesh_sequence& seq, const std::vector<std::si
 {
   const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
   CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-    sm, MSC::parameters::target_bpvf(bpvf, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters))));
+    sm, MSC::parameters::target_bpvf(bpvf).vertex_cluster_map(CGAL::make_property_map(clusters)));
   std::ostringstream os;
   const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(seq, os);
   if(stats) *stats = s;
@@ -142,8 +142,7 @@ std::string encode_lossless(const MSC::Mesh_sequence& seq, const std::vector<std
 {
   const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
   CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-    sm, MSC::parameters::lossless(true, MSC::parameters::target_bpvf(
-                                          0.01, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters)))));
+    sm, MSC::parameters::lossless(true).target_bpvf(0.01).vertex_cluster_map(CGAL::make_property_map(clusters)));
   std::ostringstream os;
   const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(seq, os);
   if(stats) *stats = s;
@@ -256,7 +255,7 @@ MSC_TEST_CASE("Surface_mesh, Polyhedron_3 with another kernel, point ranges and 
   auto cmap = boost::make_function_property_map<boost::graph_traits<Polyhedron>::vertex_descriptor>(
     [&](boost::graph_traits<Polyhedron>::vertex_descriptor v) { return by_index[get(vim, v)]; });
   CGAL::Mesh_sequence_encoder<Polyhedron> encoder(
-    poly, MSC::parameters::target_bpvf(6.0, MSC::parameters::vertex_cluster_map(cmap)));
+    poly, MSC::parameters::target_bpvf(6.0).vertex_cluster_map(cmap));
   std::ostringstream a;
   encoder.encode(seq, a);
   MSC_CHECK(a.str() == reference);
@@ -309,7 +308,7 @@ MSC_TEST_CASE("bad input: vertex count mismatch, NaN, zero or one frame, non-tri
   const std::vector<std::size_t> clusters = octant_clusters(seq);
   const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
   CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-    sm, MSC::parameters::target_bpvf(6.0, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters))));
+    sm, MSC::parameters::target_bpvf(6.0).vertex_cluster_map(CGAL::make_property_map(clusters)));
   std::ostringstream os;
   // Frame size mismatch.
   const MSC::Mesh_sequence other = MSC::examples::make_sample_sequence(2, 3);
@@ -336,7 +335,7 @@ MSC_TEST_CASE("bad input: vertex count mismatch, NaN, zero or one frame, non-tri
       huge.append_frame(static_cast<const double*>(xyz.data()));
     }
     CGAL::Mesh_sequence_encoder<Surface_mesh> rich(
-      sm, MSC::parameters::target_bpvf(12.0, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters))));
+      sm, MSC::parameters::target_bpvf(12.0).vertex_cluster_map(CGAL::make_property_map(clusters)));
     if(big < 1e39) {
       std::ostringstream out;
       rich.encode(huge, out);
@@ -706,7 +705,7 @@ MSC_TEST_CASE("the default segmentation runs when no cluster map is given")
   const MSC::Mesh_sequence seq = MSC::examples::make_sample_sequence(3, 12);
   const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
   CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-    sm, MSC::parameters::target_bpvf(8.0, MSC::parameters::number_of_clusters(7u)));
+    sm, MSC::parameters::target_bpvf(8.0).number_of_clusters(7u));
   std::ostringstream os;
   std::vector<std::string> stages;
   const auto s = encoder.encode(seq, os);
@@ -718,7 +717,7 @@ MSC_TEST_CASE("the default segmentation runs when no cluster map is given")
 MSC_TEST_CASE("the encoder keeps no reference to its mesh: destroyed after construction, same stream")
 {
   const MSC::Mesh_sequence seq = MSC::examples::make_sample_sequence(3, 12);
-  const auto np = MSC::parameters::target_bpvf(8.0, MSC::parameters::number_of_clusters(7u));
+  const auto np = MSC::parameters::target_bpvf(8.0).number_of_clusters(7u);
   const Surface_mesh alive = mesh_of<Surface_mesh>(seq);
   const Polyhedron alive_poly = mesh_of<Polyhedron>(seq);
   std::ostringstream expected, expected_poly;
@@ -747,17 +746,46 @@ MSC_TEST_CASE("the segmentation's named parameters reach the encoder's segmentat
   namespace MSCP = MSC::parameters;
   const MSC::Mesh_sequence seq = MSC::examples::make_sample_sequence(3, 12);
   const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
-  const auto knobs = MSCP::number_of_clusters(7u, MSCP::number_of_intervals(8u, MSCP::feature_prominence(0.3,
-                     MSCP::number_of_refinement_steps(4u, MSCP::concavity_smoothing(0.1, MSCP::max_motion_iterations(2u))))));
+  const auto knobs = MSCP::number_of_clusters(7u).number_of_intervals(8u).feature_prominence(0.3)
+                       .number_of_refinement_steps(4u).concavity_smoothing(0.1).max_motion_iterations(2u);
   std::ostringstream by_encoder, by_caller;
-  CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, MSCP::target_bpvf(8.0, knobs)).encode(seq, by_encoder);
-  const CGAL::Reeb_graph_segmentation<Surface_mesh> segmentation(sm, MSCP::animation_frames(std::cref(seq), knobs));
+  CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, knobs.target_bpvf(8.0)).encode(seq, by_encoder);
+  const CGAL::Reeb_graph_segmentation<Surface_mesh> segmentation(sm, knobs.animation_frames(std::cref(seq)));
   const std::vector<std::size_t>& labels = segmentation.cluster_of_vertex();
   auto cmap = boost::make_function_property_map<Surface_mesh::Vertex_index>(
     [&](Surface_mesh::Vertex_index v) { return labels[std::size_t(v)]; });
-  CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, MSCP::target_bpvf(8.0, MSCP::vertex_cluster_map(cmap))).encode(seq, by_caller);
+  CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, MSCP::target_bpvf(8.0).vertex_cluster_map(cmap)).encode(seq, by_caller);
   MSC_CHECK(by_encoder.str() == by_caller.str());
   MSC_CHECK(segmentation.reeb_graph().number_of_initial_intervals() == 8);
+}
+
+MSC_TEST_CASE("the stream does not depend on number_of_threads, lossy (default segmentation) and lossless")
+{
+  const MSC::Mesh_sequence& seq = sample(); // 48 frames of 642 vertices: several residual chunks
+  const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
+  auto encode = [&](const auto& np, const MSC::Mesh_sequence& frames) {
+    CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(sm, np);
+    std::ostringstream os;
+    encoder.encode(frames, os);
+    return os.str();
+  };
+  const std::string lossy1 = encode(MSC::parameters::number_of_threads(1u).target_bpvf(6.0).number_of_clusters(8u), seq);
+  const std::string lossy3 = encode(MSC::parameters::target_bpvf(6.0).number_of_clusters(8u).number_of_threads(3u), seq);
+  MSC_CHECK(!lossy1.empty() && lossy1 == lossy3);
+  // a chain started by CGAL's parameters, ours appended with the two-argument form
+  const std::string lossy_cgal = encode(
+    MSC::parameters::number_of_threads(
+      2u, MSC::parameters::target_bpvf(6.0, MSC::parameters::number_of_clusters(8u, CGAL::parameters::vertex_point_map(
+                                                                                      get(CGAL::vertex_point, sm))))),
+    seq);
+  MSC_CHECK(lossy_cgal == lossy1);
+
+  const MSC::Mesh_sequence f32 = to_float32(seq);
+  const std::vector<std::size_t> clusters = octant_clusters(seq);
+  const auto cluster_map = CGAL::make_property_map(clusters);
+  const std::string lossless1 = encode(MSC::parameters::lossless(true).vertex_cluster_map(cluster_map).number_of_threads(1u), f32);
+  const std::string lossless3 = encode(MSC::parameters::number_of_threads(3u).lossless(true).vertex_cluster_map(cluster_map), f32);
+  MSC_CHECK(!lossless1.empty() && lossless1 == lossless3);
 }
 
 // ------------------------------------------------------------------- shared data
@@ -779,7 +807,7 @@ MSC_TEST_CASE("data/rate control and round trips on the shared sequences, 2 to 1
         s = encoder.encode(seq, os);
       } else {
         CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-          sm, MSC::parameters::target_bpvf(target, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters))));
+          sm, MSC::parameters::target_bpvf(target).vertex_cluster_map(CGAL::make_property_map(clusters)));
         s = encoder.encode(seq, os);
       }
       const CGAL::Mesh_sequence_decoder decoder(to_bytes(os.str()));
@@ -816,7 +844,7 @@ MSC_TEST_CASE("data/lossless round trips of the shared sequences are bit-exact a
       clusters[v] = (p[0] > 0 ? 1 : 0) + (p[1] > 0 ? 2 : 0) + (p[2] > 0 ? 4 : 0);
     }
     CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-      sm, MSC::parameters::lossless(true, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(clusters))));
+      sm, MSC::parameters::lossless(true).vertex_cluster_map(CGAL::make_property_map(clusters)));
     std::ostringstream os;
     encoder.encode(seq, os);
     const CGAL::Mesh_sequence_decoder decoder(to_bytes(os.str()));

@@ -19,7 +19,7 @@ struct Encoder_settings
   unsigned side_information_bits = 12;
   double target_bpvf = 6;
   unsigned threads = 2;
-  double rounding = 0.4; // residual quantizer rounding offset: a small dead zone (see quantize_residual)
+  double rounding = 0.4; // the default of quantization_rounding: a small dead zone (see quantize_residual)
   bool lossless = false;  // lossless float32 residual coder, every frame exact; no rate control
   std::function<void(const char*, double)> progress;
 

@@ -10,6 +10,7 @@
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SPECTRAL_SPECTRUM_SLICING_H
 
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/parallel_for.h>
 #include <CGAL/assertions.h>
 
 #include <Eigen/Core>
@@ -18,17 +19,12 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstddef>
-#include <exception>
 #include <limits>
 #include <memory>
-#include <mutex>
 #include <random>
 #include <string>
-#include <system_error>
-#include <thread>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -48,37 +44,6 @@ namespace internal {
 /// exp(-lambda t) phi(u) phi(v), needs far less; the tests compare eigenvalues of different
 /// meshes, kernels and solvers to 1e-9, which this keeps. 1e-8 saved only a few Lanczos steps.
 constexpr double lanczos_tolerance = 1e-10;
-
-/// Runs task(i) for i = 0, 1, ..., count - 1, on up to hardware_concurrency() threads, each
-/// thread taking the next index; rethrows the first exception of a task after all have ended.
-template <typename Task>
-void run_in_parallel(std::size_t count, const Task& task)
-{
-  std::atomic<std::size_t> next(0);
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&]() {
-    for(std::size_t i = next++; i < count; i = next++)
-    {
-      try { task(i); }
-      catch(...)
-      {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if(!error) error = std::current_exception();
-      }
-    }
-  };
-  std::size_t threads = (std::min)(count, std::size_t((std::max)(1u, std::thread::hardware_concurrency())));
-  std::vector<std::thread> pool;
-  for(std::size_t t = 1; t < threads; ++t)
-  {
-    try { pool.emplace_back(worker); }
-    catch(const std::system_error&) { break; } // fewer threads, same result
-  }
-  worker();
-  for(std::thread& t : pool) t.join();
-  if(error) std::rethrow_exception(error);
-}
 
 /// LDL^T, without pivoting, of L - s M for any shift s (L, M already in a fill-reducing order).
 /// By Sylvester's law of inertia, the number of negative pivots is the number of eigenvalues

@@ -21,12 +21,6 @@ namespace Mesh_sequence_compression {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-/// The default number of threads: the hardware's, at least one.
-inline unsigned default_number_of_threads()
-{
-  return (std::max)(1u, std::thread::hardware_concurrency());
-}
-
 /// Runs `job(i)` for every i in [0, count) on up to `threads` threads (the calling thread
 /// among them), each thread taking the next index. If jobs throw, the remaining jobs still
 /// run, every thread is joined, and the first exception caught is rethrown. A thread that
