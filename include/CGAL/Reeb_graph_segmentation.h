@@ -347,8 +347,8 @@ private:
       choose_parameter(get_parameter(np, MSC::internal_np::concavity_smoothing), Defaults::concavity_smoothing));
     const std::size_t max_motion_iterations = static_cast<std::size_t>(
       choose_parameter(get_parameter(np, MSC::internal_np::max_motion_iterations), Defaults::max_motion_iterations));
-    if(!(feature_prominence >= 0 && feature_prominence <= 1))
-      throw MSC::Invalid_input_error("Reeb_graph_segmentation: feature_prominence must be in [0, 1], got "
+    if(!(feature_prominence >= 0))
+      throw MSC::Invalid_input_error("Reeb_graph_segmentation: feature_prominence must be a non-negative number, got "
                                      + std::to_string(feature_prominence));
     if(intervals == 0 || intervals > (std::size_t(1) << 20))
       throw MSC::Invalid_input_error("Reeb_graph_segmentation: number_of_intervals must be in [1, 2^20], got "

@@ -759,6 +759,30 @@ MSC_TEST_CASE("the segmentation's named parameters reach the encoder's segmentat
   MSC_CHECK(segmentation.reeb_graph().number_of_initial_intervals() == 8);
 }
 
+MSC_TEST_CASE("quantization_rounding: the default given explicitly changes nothing, another value is used, bad ones refused")
+{
+  const MSC::Mesh_sequence& seq = sample();
+  const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
+  const std::vector<std::size_t> clusters = octant_clusters(seq);
+  auto encode = [&](double rounding, MSC::Mesh_sequence_encoding_statistics* stats) {
+    CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+      sm, MSC::parameters::target_bpvf(6.0).vertex_cluster_map(CGAL::make_property_map(clusters)).quantization_rounding(rounding));
+    std::ostringstream os;
+    const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(seq, os);
+    if(stats) *stats = s;
+    return os.str();
+  };
+  MSC::Mesh_sequence_encoding_statistics s04, s05;
+  MSC_CHECK(encode(0.4, &s04) == encode_with(seq, clusters, 6.0));
+  const std::string nearest = encode(0.5, &s05);
+  MSC_CHECK(nearest != encode(0.4, nullptr));
+  // both meet the rate, and each stream decodes to what its encoder reported
+  MSC_CHECK(within_window(s05.bpvf, 6.0) && within_window(s04.bpvf, 6.0));
+  MSC_CHECK(std::abs(MSC::kg_error(seq, decode_string(nearest)) - s05.kg_error) <= 1e-9 * s05.kg_error);
+  for(double bad : {0.0, -0.1, 0.51, std::nan("")})
+    MSC_CHECK_THROWS(encode(bad, nullptr), MSC::Invalid_input_error, "quantization_rounding");
+}
+
 MSC_TEST_CASE("the stream does not depend on number_of_threads, lossy (default segmentation) and lossless")
 {
   const MSC::Mesh_sequence& seq = sample(); // 48 frames of 642 vertices: several residual chunks

@@ -450,6 +450,13 @@ MSC_TEST_CASE("segmentation/invalid_input")
   wrong.append_frame(xyz);
   MSC_CHECK_THROWS(Segmentation(m, MSC::parameters::animation_frames(std::cref(wrong))), MSC::Invalid_input_error,
                    "animation frames");
+  MSC_CHECK_THROWS(Segmentation(m, MSC::parameters::feature_prominence(-0.5)), MSC::Invalid_input_error, "feature_prominence");
+  MSC_CHECK_THROWS(Segmentation(m, MSC::parameters::feature_prominence(std::nan(""))), MSC::Invalid_input_error,
+                   "feature_prominence");
+  MSC_CHECK_THROWS(Segmentation(m, MSC::parameters::number_of_intervals(0u)), MSC::Invalid_input_error, "number_of_intervals");
+  MSC_CHECK_THROWS(Segmentation(m, MSC::parameters::concavity_smoothing(0.0)), MSC::Invalid_input_error, "concavity_smoothing");
+  MSC_CHECK_THROWS(Segmentation(m, MSC::parameters::concavity_smoothing(-1.0).number_of_clusters(3u)), MSC::Invalid_input_error,
+                   "concavity_smoothing");
 }
 
 // ------------------------------------------------------------------ command line

@@ -60,8 +60,10 @@ public:
       if(sm.add_face(vs[t[0]], vs[t[1]], vs[t[2]]) == Mesh::null_face())
         throw MSC::Invalid_input_error("ours: the reference mesh is not a manifold Surface_mesh");
     Stopwatch ts;
-    const std::vector<std::uint32_t> clusters = MSC::internal::segment_for_encoding(
-      sm, seq, MSC::parameters::number_of_clusters(clusters_));
+    // the encoder's own segmentation (motion-aware), run once for the whole sweep
+    const CGAL::Reeb_graph_segmentation<Mesh> segmentation(
+      sm, MSC::parameters::number_of_clusters(unsigned(clusters_)).animation_frames(&seq));
+    const std::vector<std::size_t>& clusters = segmentation.cluster_of_vertex();
     const double segmentation_seconds = ts.seconds();
     const auto cluster_map = boost::make_function_property_map<Mesh::Vertex_index>(
       [&clusters](Mesh::Vertex_index v) { return clusters[std::size_t(v)]; });

@@ -184,7 +184,7 @@ template <typename K> unspecified_type lossless(const K& k);
 template <typename K> unspecified_type number_of_threads(const K& k);
 /// Minimum persistence of a diffusion-eccentricity maximum, relative to the range of the
 /// eccentricity over its component, for it to be a feature point of the segmentation (a
-/// `double` in (0, 1]; default 0.1).
+/// non-negative `double`; default 0.1; above 1, only the highest maximum of each component).
 template <typename K> unspecified_type feature_prominence(const K& k);
 /// Number of equal intervals of the segmentation's scalar function \f$\mu\f$ per component,
 /// before merging (an `unsigned int`, at least 1; default 64).

@@ -11,7 +11,7 @@
 
 #include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/encoder_settings.h>
-#include <CGAL/Mesh_sequence_compression/internal/encoder/encoding_statistics.h>
+#include <CGAL/Mesh_sequence_compression/internal/encoder/stage_clock.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/input_checks.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/lossless_encoding.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/lossy_encoding.h>

@@ -10,7 +10,7 @@
 
 #include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/encoder_settings.h>
-#include <CGAL/Mesh_sequence_compression/internal/encoder/encoding_statistics.h>
+#include <CGAL/Mesh_sequence_compression/internal/encoder/stage_clock.h>
 #include <CGAL/Mesh_sequence_compression/internal/mesh/vertex_adjacency.h>
 #include <CGAL/Mesh_sequence_compression/internal/motion_model/key_vector_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/motion_model/motion_model.h>

@@ -1,12 +1,10 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// What the encoder reports, and the clock that times its stages.
+// What Mesh_sequence_encoder::encode() reports.
 
-#ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_ENCODING_STATISTICS_H
-#define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_ENCODING_STATISTICS_H
-
-#include <CGAL/Mesh_sequence_compression/internal/support/stopwatch.h>
+#ifndef CGAL_MESH_SEQUENCE_COMPRESSION_MESH_SEQUENCE_ENCODING_STATISTICS_H
+#define CGAL_MESH_SEQUENCE_COMPRESSION_MESH_SEQUENCE_ENCODING_STATISTICS_H
 
 #include <cstddef>
 #include <string>
@@ -54,26 +52,9 @@ struct Mesh_sequence_encoding_statistics
   std::vector<std::pair<std::string, double> > seconds;
   /// seconds in all
   double total_seconds = 0;
-};/// \cond SKIP_IN_MANUAL
-namespace internal {
-
-/// Records the seconds of each stage into the statistics.
-class Stage_clock
-{
-public:
-  explicit Stage_clock(Mesh_sequence_encoding_statistics& s) : stats_(s) {}
-  void lap(const char* name) { stats_.seconds.emplace_back(name, watch_.lap()); }
-  void stop() { stats_.total_seconds = watch_.elapsed(); }
-
-private:
-  Mesh_sequence_encoding_statistics& stats_;
-  Stopwatch watch_;
 };
-
-} // namespace internal
-/// \endcond
 
 } // namespace Mesh_sequence_compression
 } // namespace CGAL
 
-#endif // CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_ENCODING_STATISTICS_H
+#endif // CGAL_MESH_SEQUENCE_COMPRESSION_MESH_SEQUENCE_ENCODING_STATISTICS_H
