@@ -12,6 +12,8 @@
 #include <CGAL/Mesh_sequence_compression/internal/motion_model/key_vector_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/lossless_residual_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/motion_model/motion_model.h>
+#include <CGAL/Mesh_sequence_compression/internal/motion_model/transform_coding.h>
+#include <CGAL/Mesh_sequence_compression/internal/motion_model/weight_coding.h>
 #include <CGAL/Mesh_sequence_compression/internal/reference_frame/reference_frame_coding.h>
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/quantization.h>
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/residual_coder.h>

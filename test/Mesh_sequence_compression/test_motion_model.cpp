@@ -12,6 +12,9 @@
 #include <CGAL/Mesh_sequence_compression/internal/support/affine_fit.h>
 #include <CGAL/Mesh_sequence_compression/internal/motion_model/key_vector_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/motion_model/motion_model.h>
+#include <CGAL/Mesh_sequence_compression/internal/motion_model/motion_fitting.h>
+#include <CGAL/Mesh_sequence_compression/internal/motion_model/transform_coding.h>
+#include <CGAL/Mesh_sequence_compression/internal/motion_model/weight_coding.h>
 
 #include <cmath>
 #include <cstdint>

@@ -38,7 +38,7 @@ foreach(expected Mesh_sequence_decoder.h /residual_coding/ /motion_model/ /strea
   endif()
 endforeach()
 set(found "")
-foreach(pattern /Spectra/ /segmentation/ /spectral/ /encoder/ Reeb_graph Heat_kernel Mesh_sequence_encoder.h)
+foreach(pattern /Spectra/ /segmentation/ /spectral/ /encoder/ motion_fitting.h affine_fit.h Reeb_graph Heat_kernel Mesh_sequence_encoder.h)
   foreach(header IN LISTS deps)
     string(FIND "${header}" "${pattern}" at)
     if(NOT at EQUAL -1)

@@ -14,6 +14,9 @@
 #include <CGAL/Mesh_sequence_compression/internal/mesh/vertex_adjacency.h>
 #include <CGAL/Mesh_sequence_compression/internal/motion_model/key_vector_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/motion_model/motion_model.h>
+#include <CGAL/Mesh_sequence_compression/internal/motion_model/motion_fitting.h>
+#include <CGAL/Mesh_sequence_compression/internal/motion_model/transform_coding.h>
+#include <CGAL/Mesh_sequence_compression/internal/motion_model/weight_coding.h>
 #include <CGAL/Mesh_sequence_compression/internal/reference_frame/reference_frame_coding.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/chunk_index.h>
 
