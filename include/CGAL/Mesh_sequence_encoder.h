@@ -210,19 +210,21 @@ public:
     if(reference_.number_of_triangles() == 0)
       throw MSC::Invalid_input_error("Mesh_sequence_encoder: the reference mesh has no face");
 
-    settings_.reference_bits = unsigned(choose_parameter(get_parameter(np, MSC::internal_np::reference_quantization_bits), 12u));
+    // settings_ holds the defaults (encoder_settings.h) until a parameter replaces them
+    settings_.reference_bits = unsigned(choose_parameter(get_parameter(np, MSC::internal_np::reference_quantization_bits),
+                                                         settings_.reference_bits));
     settings_.side_information_bits =
-      unsigned(choose_parameter(get_parameter(np, MSC::internal_np::side_information_quantization_bits), 12u));
-    set_target_bpvf(double(choose_parameter(get_parameter(np, MSC::internal_np::target_bpvf), 6.0)));
+      unsigned(choose_parameter(get_parameter(np, MSC::internal_np::side_information_quantization_bits),
+                                       settings_.side_information_bits));
+    set_target_bpvf(double(choose_parameter(get_parameter(np, MSC::internal_np::target_bpvf), settings_.target_bpvf)));
     for(unsigned b : {settings_.reference_bits, settings_.side_information_bits})
       if(b < 4 || b > 24)
         throw MSC::Invalid_input_error("Mesh_sequence_encoder: quantization bits must be in [4, 24], got " + std::to_string(b));
-    settings_.lossless = bool(choose_parameter(get_parameter(np, MSC::internal_np::lossless), false));
+    settings_.lossless = bool(choose_parameter(get_parameter(np, MSC::internal_np::lossless), settings_.lossless));
     settings_.progress = choose_parameter(get_parameter(np, MSC::internal_np::progress_callback),
                                           std::function<void(const char*, double)>());
     settings_.threads = MSC::internal::number_of_threads(np);
-    settings_.rounding = double(choose_parameter(get_parameter(np, MSC::internal_np::quantization_rounding),
-                                                 MSC::internal::Encoder_settings().rounding));
+    settings_.rounding = double(choose_parameter(get_parameter(np, MSC::internal_np::quantization_rounding), settings_.rounding));
     if(!(settings_.rounding > 0 && settings_.rounding <= 0.5))
       throw MSC::Invalid_input_error("Mesh_sequence_encoder: quantization_rounding must be in (0, 0.5], got "
                                      + std::to_string(settings_.rounding));

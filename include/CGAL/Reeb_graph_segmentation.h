@@ -26,7 +26,6 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/iterator.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <functional>

@@ -1,7 +1,8 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The encoder's settings, as read from its named parameters.
+// The encoder's settings, as read from its named parameters; the defaults stated here are
+// those of the parameters.
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_ENCODER_SETTINGS_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_ENCODER_SETTINGS_H
@@ -18,7 +19,7 @@ struct Encoder_settings
   unsigned reference_bits = 12;
   unsigned side_information_bits = 12;
   double target_bpvf = 6;
-  unsigned threads = 2;
+  unsigned threads = 1; // from number_of_threads, whose default parameters.h states
   double rounding = 0.4; // the default of quantization_rounding: a small dead zone (see quantize_residual)
   bool lossless = false;  // lossless float32 residual coder, every frame exact; no rate control
   std::function<void(const char*, double)> progress;

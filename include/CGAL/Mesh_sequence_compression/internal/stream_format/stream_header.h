@@ -182,7 +182,7 @@ inline std::size_t header_size_if_known(const std::uint8_t* data, std::size_t si
   if(size < 10) return 0;
   const std::uint32_t h = std::uint32_t(data[6]) | (std::uint32_t(data[7]) << 8) | (std::uint32_t(data[8]) << 16)
                           | (std::uint32_t(data[9]) << 24);
-  return 10 + std::size_t(h) + 4;
+  return header_frame_bytes + std::size_t(h);
 }
 
 /// Reads and checks the header from the first bytes of a stream of `stream_size` bytes in all
@@ -206,8 +206,9 @@ inline Stream_header read_stream_header(const std::uint8_t* data, std::size_t si
   if(body_size > max_header_bytes)
     throw Corrupted_stream_error(who + ": header length " + std::to_string(body_size) + " exceeds the limit "
                                  + std::to_string(max_header_bytes));
-  if(10 + std::uint64_t(body_size) + 4 > stream_size)
-    throw Corrupted_stream_error(who + ": truncated stream (the header alone needs " + std::to_string(14 + body_size)
+  if(header_frame_bytes + std::uint64_t(body_size) > stream_size)
+    throw Corrupted_stream_error(who + ": truncated stream (the header alone needs "
+                                 + std::to_string(header_frame_bytes + body_size)
                                  + " bytes, the stream has " + std::to_string(stream_size) + ")");
   const std::uint8_t* body = r.read_bytes(body_size);
   const std::uint32_t stored_crc = r.read_u32();
@@ -216,7 +217,7 @@ inline Stream_header read_stream_header(const std::uint8_t* data, std::size_t si
 
   Stream_header h;
   h.format_version = version;
-  h.header_bytes = 14 + body_size;
+  h.header_bytes = header_frame_bytes + body_size;
   Byte_reader b(body, body_size, who + " header");
   h.number_of_vertices = b.read_count(max_stream_vertices, "number of vertices");
   h.number_of_frames = b.read_count(max_stream_frames, "number of frames");
