@@ -200,6 +200,7 @@ int main(int argc, char** argv)
   auto pca_cache = std::make_shared<Pca_decomposition_cache>();
   std::vector<std::unique_ptr<Rd_method> > methods;
   methods.emplace_back(new Ours_method());
+  methods.emplace_back(new Ours_method(true));
   methods.emplace_back(new Grid_temporal_method());
   methods.emplace_back(new Dynapack_method(Dynapack_predictor::elp));
   methods.emplace_back(new Dynapack_method(Dynapack_predictor::replica));

@@ -17,6 +17,7 @@
 #include <CGAL/Mesh_sequence_compression/internal/reference_frame/reference_frame_coding.h>
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/quantization.h>
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/residual_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/residual_coding/trajectory_basis.h>
 #include <CGAL/Mesh_sequence_compression/internal/mesh/vertex_adjacency.h>
 #include <CGAL/Mesh_sequence_compression/parameters.h>
 
@@ -64,7 +65,7 @@ public:
   /// a part of the stream and its size
   struct Section
   {
-    /// `header`, `reference_mesh`, `key_vector`, `transforms`, `weights` or `residuals`
+    /// `header`, `reference_mesh`, `key_vector`, `transforms`, `weights`, `residuals` or `residual_basis`
     std::string name;
     /// its size in bytes
     std::size_t bytes;
@@ -124,6 +125,12 @@ public:
   unsigned residual_coder() const { return header_.residual_coder; }
   /// returns the name of the residual coder of the stream.
   std::string residual_coder_name() const { return lossless() ? "lossless-float32" : "context-rans"; }
+  /// returns `true` if the stream approximates the prediction errors by a trajectory basis (see the
+  /// encoder's named parameter `trajectory_basis`).
+  bool has_trajectory_basis() const
+  {
+    return header_.find(Mesh_sequence_compression::internal::residual_basis_section) != nullptr;
+  }
   /// returns `true` if the stream is lossless: every frame decodes to the encoder's float32 input exactly.
   bool lossless() const { return (header_.flags & Mesh_sequence_compression::internal::lossless_stream_flag) != 0; }
   /// returns the rate the encoder was asked for, in bits per vertex per frame.
@@ -228,6 +235,8 @@ private:
   typedef Mesh_sequence_compression::internal::Residual_section_index Residual_index;
   typedef Mesh_sequence_compression::internal::Residual_tables Residual_tables;
   typedef Mesh_sequence_compression::internal::Lossless_chunk_decoder Lossless_chunk_decoder;
+  typedef Mesh_sequence_compression::internal::Basis_section_index Basis_index;
+  typedef Mesh_sequence_compression::internal::Basis_group Basis_group;
 
   // What one call decodes into: the prediction buffer and the residual chunk last decoded.
   struct Frame_cache
@@ -251,6 +260,8 @@ private:
     std::unique_ptr<Motion_model> model;
     std::unique_ptr<const Residual_index> residual_index;
     std::unique_ptr<const Residual_tables> residual_tables;
+    std::unique_ptr<const Basis_index> basis_index;
+    std::vector<std::unique_ptr<const Basis_group> > basis_groups; // by group, decoded on first use
     std::unique_ptr<Frame_cache> spare_cache;
   };
 
@@ -347,6 +358,11 @@ private:
         cache.chunk = c;
       }
       predict(f, cache.prediction.data());
+      if(has_trajectory_basis()) {
+        const std::size_t g = (f - 1) / basis_index().group_frames;
+        Mesh_sequence_compression::internal::add_basis_contribution(basis_group(g), f - 1 - g * basis_index().group_frames,
+                                                                    V, cache.prediction.data());
+      }
       Mesh_sequence_compression::internal::reconstruct_frame(cache.prediction.data(),
                                                              cache.chunk_values.data() + 3 * V * (f - 1 - f0), ix.step,
                                                              V, out);
@@ -446,12 +462,39 @@ private:
     return *state_->residual_tables;
   }
 
+  const Basis_index& basis_index_locked() const
+  {
+    namespace MSCI = Mesh_sequence_compression::internal;
+    if(!state_->basis_index)
+      state_->basis_index.reset(new Basis_index(MSCI::read_basis_index(
+        payload_locked(MSCI::residual_basis_section), length(MSCI::residual_basis_section),
+        checked_length(MSCI::residual_basis_section), number_of_frames() - 1)));
+    return *state_->basis_index;
+  }
+
+  // Group g of the residual basis, decoded (and its CRC checked) on first use.
+  const Basis_group& basis_group(std::size_t g) const
+  {
+    namespace MSCI = Mesh_sequence_compression::internal;
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    const Basis_index& ix = basis_index_locked();
+    if(state_->basis_groups.size() != ix.groups.number_of_chunks()) state_->basis_groups.resize(ix.groups.number_of_chunks());
+    if(!state_->basis_groups[g]) {
+      ix.groups.check(g);
+      const MSCI::Basis_group_levels q = MSCI::decode_basis_group(ix.groups.data[g], ix.groups.size[g], adjacency_locked(),
+                                                                  ix.frames_of(g, number_of_frames() - 1));
+      state_->basis_groups[g].reset(new Basis_group(MSCI::dequantize_basis_group(q, number_of_vertices())));
+    }
+    return *state_->basis_groups[g];
+  }
+
   // Each loads its section on first use, under the lock; what it returns never changes.
   const Reference_frame& reference() const { return locked(&Mesh_sequence_decoder::reference_locked); }
   const Vertex_adjacency& adjacency() const { return locked(&Mesh_sequence_decoder::adjacency_locked); }
   const Motion_model& model() const { return locked(&Mesh_sequence_decoder::model_locked); }
   const Residual_index& residual_index() const { return locked(&Mesh_sequence_decoder::residual_index_locked); }
   const Residual_tables& residual_tables() const { return locked(&Mesh_sequence_decoder::residual_tables_locked); }
+  const Basis_index& basis_index() const { return locked(&Mesh_sequence_decoder::basis_index_locked); }
   template <typename T>
   const T& locked(const T& (Mesh_sequence_decoder::*load)() const) const
   {

@@ -27,6 +27,8 @@
 #include <ostream>
 #include <string>
 #include <type_traits>
+#include <exception>
+#include <thread>
 #include <vector>
 
 namespace CGAL {
@@ -107,10 +109,22 @@ public:
   ///     \cgalParamType{`bool`}
   ///     \cgalParamDefault{`false`}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{trajectory_basis}
+  ///     \cgalParamDescription{if `true`, the motion model's prediction errors are first approximated by a few
+  ///                           basis trajectories shared by all vertices (principal components of the errors, per
+  ///                           group of at most 256 frames) and per-vertex coefficients, their number and precision
+  ///                           chosen for the rate; what is left is coded frame by frame. If `false`, the errors are
+  ///                           coded frame by frame only: the scheme of the paper (a format version 2 stream)}
+  ///     \cgalParamType{`bool`}
+  ///     \cgalParamDefault{`true`}
+  ///     \cgalParamExtra{ignored when `lossless` is `true`}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{number_of_clusters}
-  ///     \cgalParamDescription{the number of clusters \f$K\f$ of the segmentation}
+  ///     \cgalParamDescription{the number of clusters \f$K\f$ of the segmentation. When it is not given and
+  ///                           `trajectory_basis` is `true`, the encoder also codes the sequence with one cluster
+  ///                           (a global affine motion) and keeps the stream with the smaller error at the target rate}
   ///     \cgalParamType{`unsigned int`}
-  ///     \cgalParamDefault{30}
+  ///     \cgalParamDefault{30 (or 1, as chosen)}
   ///     \cgalParamExtra{ignored when `vertex_cluster_map` is given}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{vertex_cluster_map}
@@ -221,6 +235,8 @@ public:
       if(b < 4 || b > 24)
         throw MSC::Invalid_input_error("Mesh_sequence_encoder: quantization bits must be in [4, 24], got " + std::to_string(b));
     settings_.lossless = bool(choose_parameter(get_parameter(np, MSC::internal_np::lossless), settings_.lossless));
+    settings_.trajectory_basis =
+      bool(choose_parameter(get_parameter(np, MSC::internal_np::trajectory_basis), settings_.trajectory_basis));
     settings_.progress = choose_parameter(get_parameter(np, MSC::internal_np::progress_callback),
                                           std::function<void(const char*, double)>());
     settings_.threads = MSC::internal::number_of_threads(np);
@@ -253,6 +269,8 @@ public:
       // the segmentation's copy of the mesh, kept by value (shared by copies of the encoder)
       typedef typename MSC::internal::Diffusion_distance_for<TriangleMesh, NamedParameters>::type Diffusion_distance;
       const auto mesh = Diffusion_distance::make_indexed_mesh(tm, np, "Mesh_sequence_encoder", true);
+      choose_cluster_count_ = std::is_same<std::decay_t<decltype(get_parameter(np, MSC::internal_np::number_of_clusters))>,
+                                           CGAL::internal_np::Param_not_found>::value;
       segment_ = [mesh, np, K](const MSC::Mesh_sequence& frames) {
         return MSC::internal::segment_for_encoding<TriangleMesh>(mesh, frames, MSC::parameters::number_of_clusters(K, np));
       };
@@ -342,9 +360,65 @@ private:
                                        + " clusters, more than the format's 4096");
     }
     clock.lap("segmentation");
-    const MSC::internal::Encoded_sequence encoded = MSC::internal::encode_sequence(seq, clusters, K, settings_, stats, clock);
-    set_rates_and_errors(seq, encoded, stats);
+    // With a trajectory basis, the motion model may not pay for its clusters: unless the caller
+    // set their number, one cluster (a global affine motion) is tried too, and the stream with
+    // the smaller squared error at the target rate is kept.
+    const bool try_one_cluster = choose_cluster_count_ && K > 1 && settings_.trajectory_basis && !settings_.lossless;
+    // The trial runs beside the main encoding when there are threads for both (the streams do
+    // not depend on the thread counts); it reports no progress.
+    MSC::internal::Encoder_settings main_settings = settings_, trial_settings = settings_;
+    trial_settings.progress = nullptr;
+    const bool beside = try_one_cluster && settings_.threads >= 2;
+    if(beside) {
+      trial_settings.threads = settings_.threads / 2;
+      main_settings.threads = settings_.threads - trial_settings.threads;
+    }
+    Statistics single;
+    MSC::internal::Encoded_sequence one;
+    std::exception_ptr trial_error;
+    auto trial = [&]() {
+      try {
+        MSC::internal::Stage_clock single_clock(single);
+        one = MSC::internal::encode_sequence(seq, std::vector<std::uint32_t>(seq.number_of_vertices(), 0), 1, trial_settings,
+                                             single, single_clock);
+        set_rates_and_errors(seq, one, single);
+      } catch(...) {
+        trial_error = std::current_exception();
+      }
+    };
+    std::thread trial_thread;
+    if(beside) trial_thread = std::thread(trial);
+    MSC::internal::Encoded_sequence encoded;
+    std::exception_ptr main_error;
+    try {
+      encoded = MSC::internal::encode_sequence(seq, clusters, K, main_settings, stats, clock);
+      set_rates_and_errors(seq, encoded, stats);
+    } catch(...) {
+      main_error = std::current_exception();
+    }
+    if(beside) trial_thread.join();
+    else if(try_one_cluster) trial();
     clock.lap("writing");
+    if(try_one_cluster) {
+      // an error other than a rate below the minimum is the caller's, whichever encoding raised it
+      auto below_minimum = [](const std::exception_ptr& e) {
+        try { std::rethrow_exception(e); } catch(const MSC::Invalid_input_error&) { return true; } catch(...) { return false; }
+      };
+      if(main_error && (!below_minimum(main_error) || trial_error)) std::rethrow_exception(main_error);
+      if(trial_error && !below_minimum(trial_error)) std::rethrow_exception(trial_error);
+      if(!trial_error && (main_error || single.rmse < stats.rmse)) {
+        const double minimum = main_error ? single.minimum_bpvf : (std::min)(stats.minimum_bpvf, single.minimum_bpvf);
+        single.seconds = std::move(stats.seconds);
+        stats = std::move(single);
+        stats.minimum_bpvf = minimum;
+        encoded = std::move(one);
+      } else if(!trial_error) {
+        stats.minimum_bpvf = (std::min)(stats.minimum_bpvf, single.minimum_bpvf);
+      }
+      clock.lap("one_cluster_trial");
+    } else if(main_error) {
+      std::rethrow_exception(main_error);
+    }
     if(settings_.progress) settings_.progress("done", 1);
     os.write(reinterpret_cast<const char*>(encoded.bytes.data()), std::streamsize(encoded.bytes.size()));
     if(!os) throw MSC::IO_error("Mesh_sequence_encoder: writing the stream failed");
@@ -380,6 +454,7 @@ private:
   std::size_t V_ = 0, K_ = 0;
   std::vector<std::uint32_t> clusters_;
   std::function<std::vector<std::uint32_t>(const Mesh_sequence_compression::Mesh_sequence&)> segment_;
+  bool choose_cluster_count_ = false; // the default segmentation, its number of clusters not given
   Mesh_sequence_compression::internal::Encoder_settings settings_;
 };
 

@@ -766,6 +766,36 @@ MSC_TEST_CASE("lossless: a repeated cycle is found (copies of earlier frames), l
   MSC_CHECK(std::equal(tail.frame(0), tail.frame(0) + 8 * 3 * V, all.frame(40)));
 }
 
+MSC_TEST_CASE("trajectory_basis: the default stream has a residual basis (version 3), the paper's scheme none (version 2)")
+{
+  const Surface_mesh sm = mesh_of<Surface_mesh>(sample());
+  const std::vector<std::size_t> clusters = octant_clusters(sample());
+  double kg[2] = {0, 0};
+  for(bool basis : {true, false}) {
+    CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+      sm, MSC::parameters::target_bpvf(6.0).vertex_cluster_map(CGAL::make_property_map(clusters)).trajectory_basis(basis));
+    std::ostringstream os;
+    const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(sample(), os);
+    const CGAL::Mesh_sequence_decoder d(to_bytes(os.str()));
+    MSC_CHECK(d.format_version() == (basis ? 3u : 2u) && d.has_trajectory_basis() == basis);
+    bool listed = false;
+    for(const auto& x : d.sections()) listed = listed || x.name == "residual_basis";
+    MSC_CHECK(listed == basis);
+    MSC_CHECK(basis ? s.trajectory_basis_components > 0 : s.trajectory_basis_components == 0);
+    const MSC::Mesh_sequence decoded = d.decode();
+    MSC_CHECK(MSC::kg_error(sample(), decoded) == s.kg_error); // closed loop, basis included
+    // random access through the basis: any frame alone is that frame of the whole
+    for(std::size_t f : {std::size_t(47), std::size_t(1), std::size_t(20)}) {
+      const MSC::Mesh_sequence one = d.decode_frames(f, f + 1);
+      MSC_CHECK(std::equal(one.frame(0), one.frame(0) + 3 * 642, decoded.frame(f)));
+    }
+    kg[basis ? 0 : 1] = s.kg_error;
+    std::cout << "  trajectory_basis(" << basis << "): " << s.bytes << " bytes, KG " << s.kg_error << " %, "
+              << s.trajectory_basis_components << " basis trajectories" << std::endl;
+  }
+  MSC_CHECK(kg[0] < kg[1]); // the basis pays on the sample's smooth deformation
+}
+
 MSC_TEST_CASE("the default segmentation runs when no cluster map is given")
 {
   const MSC::Mesh_sequence seq = MSC::examples::make_sample_sequence(3, 12);
@@ -973,16 +1003,16 @@ MSC_TEST_CASE("data/invariance: cow and horse_gallop in units 1e-6 and 1e6, offs
 MSC_TEST_CASE("data/rate-distortion regression guard: cow and dance at 2 and 5 bpvf, against the committed reference")
 {
   // test/Mesh_sequence_compression/reference/rd_regression.csv holds, for each point, the
-  // stream size and the KG error of the default encoder (segmentation included) when the
-  // reference was last set. A point fails when its rate or its KG error is more than 2 %
-  // worse. After an intended change of the codec's rate-distortion, regenerate the file with
+  // stream size and the KG error of the default encoder and of the paper's scheme
+  // (trajectory_basis(false)), segmentation included, when the reference was last set. A
+  // point fails when its rate or its KG error is more than 2 % worse. After an intended change of the codec's rate-distortion, regenerate the file with
   //   MSC_WRITE_RD_REFERENCE=1 test_codec data/rate-distortion
   // and say in the commit why the figures moved.
   const std::filesystem::path dir = msc_test::require_data_dir();
   const std::filesystem::path reference_file =
     std::filesystem::path(MSC_SOURCE_DIR) / "test/Mesh_sequence_compression/reference/rd_regression.csv";
   const bool write = std::getenv("MSC_WRITE_RD_REFERENCE") != nullptr;
-  std::map<std::string, std::pair<double, double> > reference; // "name@target" -> (bytes, kg)
+  std::map<std::string, std::pair<double, double> > reference; // "name/scheme@target" -> (bytes, kg)
   if(!write) {
     std::ifstream is(reference_file);
     MSC_REQUIRE(bool(is));
@@ -990,30 +1020,33 @@ MSC_TEST_CASE("data/rate-distortion regression guard: cow and dance at 2 and 5 b
     std::getline(is, line); // header
     while(std::getline(is, line)) {
       std::istringstream ls(line);
-      std::string name, target, bytes, kg;
-      std::getline(ls, name, ','); std::getline(ls, target, ','); std::getline(ls, bytes, ','); std::getline(ls, kg, ',');
-      reference[name + "@" + target] = {std::stod(bytes), std::stod(kg)};
+      std::string name, scheme, target, bytes, kg;
+      std::getline(ls, name, ','); std::getline(ls, scheme, ','); std::getline(ls, target, ',');
+      std::getline(ls, bytes, ','); std::getline(ls, kg, ',');
+      reference[name + "/" + scheme + "@" + target] = {std::stod(bytes), std::stod(kg)};
     }
-    MSC_REQUIRE(reference.size() == 4);
+    MSC_REQUIRE(reference.size() == 8);
   }
   std::ostringstream out;
-  out << "sequence,target_bpvf,bytes,kg\n";
+  out << "sequence,scheme,target_bpvf,bytes,kg\n";
   std::size_t found = 0;
   for(const std::string name : {"cow", "dance"}) {
     MSC::Mesh_sequence seq;
     Surface_mesh sm;
     if(!read_shared_sequence(dir, name, seq, sm)) continue;
     ++found;
+    for(const std::string scheme : {"default", "paper"})
     for(const char* target : {"2", "5"}) {
-      CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(sm, MSC::parameters::target_bpvf(std::stod(target)));
+      CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+        sm, MSC::parameters::target_bpvf(std::stod(target)).trajectory_basis(scheme == "default"));
       std::ostringstream os;
       encoder.encode(seq, os);
       const double bytes = double(os.str().size());
       const double kg = MSC::kg_error(seq, CGAL::Mesh_sequence_decoder(to_bytes(os.str())).decode());
-      out << name << ',' << target << ',' << std::size_t(bytes) << ',' << std::setprecision(10) << kg << '\n';
+      out << name << ',' << scheme << ',' << target << ',' << std::size_t(bytes) << ',' << std::setprecision(10) << kg << '\n';
       if(write) continue;
-      const std::pair<double, double> ref = reference.at(name + "@" + target);
-      std::cout << "  " << name << " at " << target << " bpvf: " << bytes << " bytes (reference " << ref.first << ", "
+      const std::pair<double, double> ref = reference.at(name + "/" + scheme + "@" + target);
+      std::cout << "  " << name << " (" << scheme << ") at " << target << " bpvf: " << bytes << " bytes (reference " << ref.first << ", "
                 << std::showpos << 100 * (bytes / ref.first - 1) << std::noshowpos << " %), KG " << kg << " % (reference "
                 << ref.second << ", " << std::showpos << 100 * (kg / ref.second - 1) << std::noshowpos << " %)" << std::endl;
       MSC_CHECK(bytes <= 1.02 * ref.first);

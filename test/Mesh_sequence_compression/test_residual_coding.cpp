@@ -3,7 +3,8 @@
 //
 // Tests of the residual-coding stage: the scalar quantizer and the reconstruction, the lossy
 // context-rANS residual coder (tables, chunks, section index) and the lossless float32 coder
-// (the ordered-integer bijection, predictions, chunks), by exact round trips and known values.
+// (the ordered-integer bijection, predictions, chunks), by exact round trips and known values;
+// the residual trajectory basis against fields of known rank and energy.
 
 #include "test_support.h"
 #include "grid_mesh.h"
@@ -12,6 +13,8 @@
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/lossless_residual_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/quantization.h>
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/residual_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/residual_coding/trajectory_basis.h>
+#include <CGAL/Mesh_sequence_compression/internal/encoder/trajectory_basis_fitting.h>
 
 #include <algorithm>
 #include <cfloat>
@@ -467,6 +470,171 @@ MSC_TEST_CASE("lossless/mode_availability_and_limits")
   const std::size_t too_many = std::size_t(MI::max_lossless_chunk_coordinates / (3 * g.V())) + 1;
   MSC_CHECK_THROWS(MI::Lossless_chunk_decoder(adj, cluster, 1, none, 1, g.V(), 0, too_many), MSC::Corrupted_stream_error,
                    "exceeds the chunk size limit");
+}
+
+// ------------------------------------------------------------------------ trajectory basis
+
+namespace {
+
+// A field of rank two on V vertices and n frames (3 V values per frame): E = c1 b1^T + c2 b2^T
+// with b1, b2 orthonormal trajectories (3n) and c1, c2 orthogonal per-vertex coefficients, so
+// its principal components are b1 and b2 with energies |c1|^2 > |c2|^2, exactly.
+struct Rank_two_field
+{
+  std::vector<double> values, b1, b2, c1, c2;
+};
+
+Rank_two_field rank_two_field(std::size_t V, std::size_t n)
+{
+  Rank_two_field f;
+  const double pi = 3.14159265358979323846;
+  f.b1.resize(3 * n);
+  f.b2.resize(3 * n);
+  for(std::size_t i = 0; i < 3 * n; ++i) { // two modes of a sine series: orthogonal
+    f.b1[i] = std::sin(pi * (double(i) + 0.5) / double(3 * n));
+    f.b2[i] = std::sin(2 * pi * (double(i) + 0.5) / double(3 * n));
+  }
+  auto normalize = [](std::vector<double>& x) {
+    double s = 0;
+    for(double v : x) s += v * v;
+    for(double& v : x) v /= std::sqrt(s);
+  };
+  normalize(f.b1);
+  normalize(f.b2);
+  f.c1.resize(V);
+  f.c2.resize(V);
+  for(std::size_t v = 0; v < V; ++v) {
+    f.c1[v] = 3.0 * std::cos(2 * pi * double(v) / double(V));
+    f.c2[v] = 1.0 * std::sin(2 * pi * double(v) / double(V));
+  }
+  f.values.assign(3 * V * n, 0.0);
+  for(std::size_t t = 0; t < n; ++t)
+    for(std::size_t v = 0; v < V; ++v)
+      for(std::size_t a = 0; a < 3; ++a)
+        f.values[3 * V * t + 3 * v + a] = f.c1[v] * f.b1[a * n + t] + f.c2[v] * f.b2[a * n + t];
+  return f;
+}
+
+double dot(const std::vector<double>& x, const Eigen::VectorXd& y)
+{
+  double s = 0;
+  for(std::size_t i = 0; i < x.size(); ++i) s += x[i] * y(Eigen::Index(i));
+  return s;
+}
+
+} // namespace
+
+MSC_TEST_CASE("trajectory_basis/components_of_a_rank_two_field")
+{
+  const Grid_mesh g = grid_mesh(4, 4); // 16 vertices
+  const std::size_t V = g.V();
+  for(std::size_t n : {std::size_t(3), std::size_t(10)}) { // 9 <= V: covariance; 30 > V: Gram matrix
+    const Rank_two_field f = rank_two_field(V, n);
+    double e1 = 0, e2 = 0;
+    for(std::size_t v = 0; v < V; ++v) { e1 += f.c1[v] * f.c1[v]; e2 += f.c2[v] * f.c2[v]; }
+    const MI::Trajectory_components c = MI::trajectory_components(f.values.data(), V, 0, n);
+    MSC_REQUIRE(c.basis.cols() == 2); // the other eigenvalues are rounding noise
+    MSC_CHECK_CLOSE(c.energy(0), e1, 1e-9 * e1);
+    MSC_CHECK_CLOSE(c.energy(1), e2, 1e-9 * e1);
+    MSC_CHECK_CLOSE(std::abs(dot(f.b1, c.basis.col(0))), 1.0, 1e-9);
+    MSC_CHECK_CLOSE(std::abs(dot(f.b2, c.basis.col(1))), 1.0, 1e-9);
+  }
+  // Groups: equal lengths, none above the limit.
+  MSC_CHECK(MI::basis_group_frames(200, 256) == 200 && MI::basis_group_frames(300, 256) == 150);
+  MSC_CHECK(MI::basis_group_frames(513, 256) == 171 && MI::basis_group_frames(1, 256) == 1);
+  std::size_t G = 0;
+  const Rank_two_field f = rank_two_field(V, 7);
+  const std::vector<MI::Trajectory_components> groups = MI::grouped_trajectory_components(f.values.data(), V, 7, G);
+  MSC_CHECK(G == 7 && groups.size() == 1 && groups[0].frames == 7);
+}
+
+MSC_TEST_CASE("trajectory_basis/quantized_basis_within_its_step_and_the_sending_rule")
+{
+  const Grid_mesh g = grid_mesh(12, 12); // 144 vertices
+  const MI::Vertex_adjacency adj = g.adjacency();
+  const std::size_t V = g.V(), n = 8;
+  const Rank_two_field f = rank_two_field(V, n);
+  const MI::Trajectory_components c = MI::trajectory_components(f.values.data(), V, 0, n);
+  for(double step : {1e-2, 1e-4}) {
+    const MI::Basis_group_levels q = MI::quantize_trajectory_basis(c, step, 0.5);
+    MSC_REQUIRE(q.components == 2);
+    MSC_CHECK(q.step == step);
+    // precision rule: 2^bits = sqrt(energy) / step, rounded
+    MSC_CHECK(int(q.bits[0]) == int(std::round(std::log2(std::sqrt(c.energy(0)) / step))));
+    const MI::Basis_group b = MI::dequantize_basis_group(q, V);
+    double err = 0;
+    std::vector<double> contribution(3 * V);
+    for(std::size_t t = 0; t < n; ++t) {
+      std::fill(contribution.begin(), contribution.end(), 0.0);
+      MI::add_basis_contribution(b, t, V, contribution.data());
+      for(std::size_t i = 0; i < 3 * V; ++i) err += std::pow(contribution[i] - f.values[3 * V * t + i], 2);
+    }
+    // what is left: the coefficients' rounding (step^2 / 12 each, 2 per vertex) and the
+    // basis's, of the same order by the precision rule
+    const double rms = std::sqrt(err / double(3 * V * n));
+    std::cout << "  step " << step << ": bits " << int(q.bits[0]) << ", " << int(q.bits[1]) << ", RMS left " << rms << std::endl;
+    MSC_CHECK(rms < step);
+  }
+  // A component whose coefficients' RMS is below the step is not sent.
+  const double rms2 = std::sqrt(c.energy(1) / double(V));
+  MSC_CHECK(MI::quantize_trajectory_basis(c, 1.5 * rms2, 0.5).components == 1);
+  MSC_CHECK(MI::quantize_trajectory_basis(c, std::numeric_limits<double>::infinity(), 0.5).components == 0);
+  // Nor one whose coefficients carry fewer bits than its entries cost, coded: 3n = 24 entries
+  // of 11 bits or more against the coefficients of 4 vertices (4 log2(RMS / step), 44 bits).
+  const Grid_mesh small = grid_mesh(2, 2);
+  const Rank_two_field fs = rank_two_field(small.V(), n);
+  const MI::Trajectory_components cs = MI::trajectory_components(fs.values.data(), small.V(), 0, n);
+  MSC_CHECK(MI::quantize_trajectory_basis(cs, 1e-3, 0.5).components == 0);
+}
+
+MSC_TEST_CASE("trajectory_basis/group_round_trip_and_damage")
+{
+  const Grid_mesh g = grid_mesh(9, 7);
+  const MI::Vertex_adjacency adj = g.adjacency();
+  const std::size_t V = g.V(), n = 6;
+  const Rank_two_field f = rank_two_field(V, n);
+  const MI::Trajectory_components c = MI::trajectory_components(f.values.data(), V, 0, n);
+  const MI::Basis_group_levels q = MI::quantize_trajectory_basis(c, 1e-3, 0.4);
+  MSC_REQUIRE(q.components == 2);
+  const std::vector<std::uint8_t> bytes = MI::encode_basis_group(q, adj);
+  const MI::Basis_group_levels d = MI::decode_basis_group(bytes.data(), bytes.size(), adj, n);
+  MSC_CHECK(d.components == q.components && d.step == q.step && d.bits == q.bits);
+  MSC_CHECK(d.basis == q.basis && d.coefficients == q.coefficients);
+  // An empty group is one byte.
+  MI::Basis_group_levels empty;
+  empty.frames = n;
+  const std::vector<std::uint8_t> e = MI::encode_basis_group(empty, adj);
+  MSC_CHECK(e.size() == 1 && MI::decode_basis_group(e.data(), e.size(), adj, n).components == 0);
+  // Damage: truncation, an impossible count, bits out of range, trailing bytes.
+  const char* what = "section residual_basis";
+  MSC_CHECK_THROWS(MI::decode_basis_group(bytes.data(), bytes.size() / 2, adj, n), MSC::Corrupted_stream_error, what);
+  MSC_CHECK_THROWS(MI::decode_basis_group(bytes.data(), 5, adj, n), MSC::Corrupted_stream_error, what);
+  std::vector<std::uint8_t> b = bytes;
+  b[0] = 100; // more components than 3n
+  MSC_CHECK_THROWS(MI::decode_basis_group(b.data(), b.size(), adj, n), MSC::Corrupted_stream_error, "number of components");
+  b = bytes;
+  b[9] = 0; // the first component's bits
+  MSC_CHECK_THROWS(MI::decode_basis_group(b.data(), b.size(), adj, n), MSC::Corrupted_stream_error, "basis bits");
+  b = e;
+  b.push_back(7);
+  MSC_CHECK_THROWS(MI::decode_basis_group(b.data(), b.size(), adj, n), MSC::Corrupted_stream_error, "unexpected bytes");
+  // Random garbage after a valid prefix never crashes: it throws or decodes something bounded.
+  std::mt19937 rng(5);
+  for(int trial = 0; trial < 50; ++trial) {
+    b = bytes;
+    for(std::size_t i = 11; i < b.size(); ++i) b[i] = std::uint8_t(rng());
+    try {
+      const MI::Basis_group_levels x = MI::decode_basis_group(b.data(), b.size(), adj, n);
+      for(std::int32_t l : x.coefficients) MSC_CHECK(std::abs(l) <= MI::max_basis_coefficient_level);
+    } catch(const MSC::Corrupted_stream_error&) {
+    }
+  }
+  // The section index: groups of frames, their number checked against the frames.
+  const MI::Section_payload s = MI::write_basis_section(4, {bytes, e});
+  const MI::Basis_section_index ix = MI::read_basis_index(s.bytes.data(), s.bytes.size(), s.checked_prefix, 7);
+  MSC_CHECK(ix.group_frames == 4 && ix.groups.number_of_chunks() == 2 && ix.frames_of(1, 7) == 3);
+  MSC_CHECK_THROWS(MI::read_basis_index(s.bytes.data(), s.bytes.size(), s.checked_prefix, 9), MSC::Corrupted_stream_error,
+                   "number of chunks");
 }
 
 MSC_TEST_MAIN()

@@ -9,6 +9,7 @@
 
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/chunk_index.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/stream_header.h>
+#include <CGAL/Mesh_sequence_compression/internal/residual_coding/trajectory_basis.h>
 #include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
 
 #include <cstdint>
@@ -293,12 +294,36 @@ MSC_TEST_CASE("container/wrong_magic_and_version")
   MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "bad magic number");
   b = s.bytes;
   b[4] = MI::stream_format_version + 1;
-  MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "unsupported format version 3");
+  MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "unsupported format version 4");
   b[4] = 1;
   MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "unsupported format version 1");
   b = s.bytes;
   b[8] = 0x10; // header length 2^20 + ...
   MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "exceeds the limit");
+}
+
+MSC_TEST_CASE("container/versions_and_the_residual_basis_section")
+{
+  // Version 2 (the paper's scheme, and every stream before the residual basis) still reads.
+  Test_stream s = test_stream();
+  s.header.format_version = 2;
+  std::vector<const MI::Section_payload*> p;
+  for(const auto& x : s.payloads) p.push_back(&x);
+  MSC_CHECK(read(MI::write_stream(s.header, p)).format_version == 2);
+  // A residual basis section is read in version 3 only, and never in a lossless stream.
+  MI::Section_entry e;
+  e.id = MI::residual_basis_section;
+  s.header.sections.push_back(e);
+  const MI::Section_payload basis = MI::write_basis_section(2, {{0}});
+  p.push_back(&basis);
+  MSC_CHECK_THROWS(read(MI::write_stream(s.header, p)), MSC::Corrupted_stream_error, "a residual basis in a version 2");
+  s.header.format_version = 3;
+  const MI::Stream_header h = read(MI::write_stream(s.header, p));
+  MSC_CHECK(h.format_version == 3 && h.find(MI::residual_basis_section) != nullptr);
+  MSC_CHECK(std::string(MI::section_name(MI::residual_basis_section)) == "residual_basis");
+  s.header.residual_coder = MI::lossless_float_residual_coder;
+  s.header.flags = MI::lossless_stream_flag;
+  MSC_CHECK_THROWS(read(MI::write_stream(s.header, p)), MSC::Corrupted_stream_error, "lossless stream");
 }
 
 MSC_TEST_CASE("container/truncated_and_extended")

@@ -30,13 +30,18 @@ namespace msc_baselines {
 class Ours_method : public Rd_method
 {
 public:
-  explicit Ours_method(std::vector<double> targets = {0.25, 0.35, 0.5, 0.75, 1, 1.5, 2, 3, 4, 6, 8, 10, 12, 16},
+  /// `paper_scheme`: the codec with `trajectory_basis(false)`, the scheme of the paper (method `ours_paper`).
+  explicit Ours_method(bool paper_scheme = false,
+                       std::vector<double> targets = {0.25, 0.35, 0.5, 0.75, 1, 1.5, 2, 3, 4, 6, 8, 10, 12, 16},
                        unsigned clusters = 30)
-    : targets_(std::move(targets)), clusters_(clusters) {}
-  std::string name() const override { return "ours"; }
+    : targets_(std::move(targets)), clusters_(clusters), paper_scheme_(paper_scheme) {}
+  std::string name() const override { return paper_scheme_ ? "ours_paper" : "ours"; }
   std::string rate_note() const override
   {
-    return "the whole Mesh_sequence_encoder stream (header, reference mesh, key vector, transforms, weights, residuals)";
+    return paper_scheme_ ? "the whole Mesh_sequence_encoder stream of the paper's scheme (trajectory_basis(false)): header, "
+                           "reference mesh, key vector, transforms, weights, residuals"
+                         : "the whole Mesh_sequence_encoder stream (header, reference mesh, key vector, transforms, "
+                           "weights, residual basis, residuals)";
   }
   bool available(std::string& why) const override
   {
@@ -82,7 +87,7 @@ public:
       Stopwatch te;
       try {
         CGAL::Mesh_sequence_encoder<Mesh> encoder(
-          sm, MSC::parameters::target_bpvf(target).vertex_cluster_map(cluster_map));
+          sm, MSC::parameters::target_bpvf(target).vertex_cluster_map(cluster_map).trajectory_basis(!paper_scheme_));
         stats = encoder.encode(seq, os);
       } catch(const MSC::Invalid_input_error& e) {
         std::cerr << "ours: target " << target << " bpvf skipped: " << e.what() << std::endl;
@@ -102,7 +107,8 @@ public:
       p.bytes = bytes.size();
       for(const auto& s : stats.section_bytes)
         if(s.first == "header" || s.first == "reference_mesh") p.frame0_bytes += s.second;
-      p.notes = "minimum_bpvf=" + std::to_string(stats.minimum_bpvf);
+      p.notes = "minimum_bpvf=" + std::to_string(stats.minimum_bpvf)
+                + ";basis_components=" + std::to_string(stats.trajectory_basis_components);
       emit(p);
     }
 #else
@@ -112,6 +118,7 @@ public:
 private:
   std::vector<double> targets_;
   unsigned clusters_;
+  bool paper_scheme_;
 };
 
 } // namespace msc_baselines

@@ -33,7 +33,7 @@ inline int run_encode(int argc, char** argv)
   double rate = 0;
   unsigned clusters = 30, reference_bits = 12, side_bits = 12;
   unsigned threads = MSC::internal::default_number_of_threads();
-  bool as_json = false, lossless = false;
+  bool as_json = false, lossless = false, paper_scheme = false;
   app.add_option("--mesh", mesh, "reference mesh (OBJ/OFF/PLY): connectivity and vertex order")->required();
   app.add_option("--frames", frames, "the frames, frame 0 first: PC2 caches (concatenated) or one mesh file per frame")
     ->required();
@@ -43,7 +43,10 @@ inline int run_encode(int argc, char** argv)
     app.add_flag("--lossless", lossless, "lossless: the decoded frames are the input's float32 coordinates bit for bit "
                                          "(no rate target)");
   bpvf_option->excludes(lossless_option);
-  app.add_option("--clusters", clusters, "number of clusters of the segmentation (default 30)");
+  app.add_flag("--paper-scheme", paper_scheme,
+               "code the prediction errors frame by frame only, as the paper does (no trajectory basis)");
+  CLI::Option* clusters_option = app.add_option(
+    "--clusters", clusters, "number of clusters of the segmentation (default 30, or 1 when the encoder finds it better)");
   app.add_option("--reference-bits", reference_bits, "quantization bits of frame 0 (default 12)");
   app.add_option("--side-bits", side_bits, "quantization bits of transforms and weights (default 12)");
   app.add_option("--threads", threads, "number of threads (default: the hardware's; the output does not depend on it)")
@@ -65,14 +68,17 @@ inline int run_encode(int argc, char** argv)
         std::fprintf(stderr, "\r  encoding: %-16s %3d%%", stage, int(100 * fraction + 0.5));
         std::fflush(stderr);
       };
-    CGAL::Mesh_sequence_encoder<Mesh> encoder(
-      sm, MSC::parameters::target_bpvf(rate)
-            .number_of_clusters(clusters)
+    // without --clusters the encoder chooses between the segmentation's 30 clusters and one
+    const auto np = MSC::parameters::target_bpvf(rate)
             .reference_quantization_bits(reference_bits)
             .side_information_quantization_bits(side_bits)
             .lossless(lossless)
+            .trajectory_basis(!paper_scheme)
             .number_of_threads(threads)
-            .progress_callback(progress));
+            .progress_callback(progress);
+    CGAL::Mesh_sequence_encoder<Mesh> encoder = clusters_option->count() > 0
+      ? CGAL::Mesh_sequence_encoder<Mesh>(sm, np.number_of_clusters(clusters))
+      : CGAL::Mesh_sequence_encoder<Mesh>(sm, np);
     std::ostringstream os;
     MSC::Mesh_sequence_encoding_statistics s;
     try {
@@ -100,6 +106,7 @@ inline int run_encode(int argc, char** argv)
     out["rmse"] = s.rmse;
     out["residual_steps"] = {s.residual_steps[0], s.residual_steps[1], s.residual_steps[2]};
     out["rate_control_iterations"] = s.rate_control_iterations;
+    out["trajectory_basis_components"] = s.trajectory_basis_components;
     json sections = json::object();
     for(const auto& p : s.section_bytes) sections[p.first] = p.second;
     out["sections"] = sections;
@@ -115,7 +122,8 @@ inline int run_encode(int argc, char** argv)
       if(lossless) std::cout << "lossless";
       else std::cout << "target " << s.target_bpvf;
       std::cout << "; " << s.bpvf_without_frame0 << " without frame 0)\n"
-                << "KG error " << s.kg_error << " %, RMSE " << s.rmse << ", " << s.number_of_clusters << " clusters\n"
+                << "KG error " << s.kg_error << " %, RMSE " << s.rmse << ", " << s.number_of_clusters << " clusters, "
+                << s.trajectory_basis_components << " basis trajectories\n"
                 << "sections:";
       for(const auto& p : s.section_bytes) std::cout << " " << p.first << " " << p.second;
       std::cout << "\nencoded in " << s.total_seconds << " s:";

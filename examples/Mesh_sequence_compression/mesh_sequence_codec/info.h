@@ -33,6 +33,7 @@ inline int run_info(int argc, char** argv)
     out["side_information_bits"] = d.side_information_quantization_bits();
     out["residual_coder"] = d.residual_coder_name();
     out["lossless"] = d.lossless();
+    out["trajectory_basis"] = d.has_trajectory_basis();
     out["target_bpvf"] = d.target_bpvf();
     out["bpvf"] = d.bpvf();
     json sections = json::object();
@@ -48,6 +49,7 @@ inline int run_info(int argc, char** argv)
                 << "  quantization: reference " << d.reference_quantization_bits() << " bits, side information "
                 << d.side_information_quantization_bits() << " bits; residual coder " << d.residual_coder_name()
                 << " (id " << d.residual_coder() << ")";
+      if(d.has_trajectory_basis()) std::cout << "; trajectory basis";
       if(d.lossless()) std::cout << "; lossless\n";
       else std::cout << "; target " << d.target_bpvf() << " bpvf\n";
       std::cout << "  sections:\n";

@@ -46,6 +46,8 @@ struct Mesh_sequence_encoding_statistics
   double rmse = 0;
   /// the quantizer steps of the x, y and z residual subbands
   double residual_steps[3] = {0, 0, 0};
+  /// basis trajectories of the residual basis, summed over its groups of frames (0 without one)
+  std::size_t trajectory_basis_components = 0;
   /// number of complete residual codings the rate control ran
   std::size_t rate_control_iterations = 0;
   /// seconds per stage, in order

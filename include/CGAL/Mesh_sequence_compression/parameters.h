@@ -48,6 +48,7 @@ CGAL_MSC_NAMED_PARAMETER_TAG(concavity_smoothing)
 CGAL_MSC_NAMED_PARAMETER_TAG(max_motion_iterations)
 CGAL_MSC_NAMED_PARAMETER_TAG(number_of_threads)
 CGAL_MSC_NAMED_PARAMETER_TAG(quantization_rounding)
+CGAL_MSC_NAMED_PARAMETER_TAG(trajectory_basis)
 #undef CGAL_MSC_NAMED_PARAMETER_TAG
 
 // Our parameters, one a line: the member and free functions of each (its tag is NAME##_t above).
@@ -70,7 +71,8 @@ CGAL_MSC_NAMED_PARAMETER_TAG(quantization_rounding)
   X(number_of_refinement_steps)              \
   X(concavity_smoothing)                     \
   X(max_motion_iterations)                   \
-  X(quantization_rounding)
+  X(quantization_rounding)                   \
+  X(trajectory_basis)
 
 // The CGAL parameters the package reads, one a line (function name, CGAL tag type), so that
 // our chains continue after them.
@@ -178,6 +180,9 @@ template <typename K> unspecified_type vertex_cluster_map(const K& k);
 template <typename K> unspecified_type progress_callback(const K& k);
 /// Whether the encoder works losslessly (a `bool`; default `false`).
 template <typename K> unspecified_type lossless(const K& k);
+/// Whether the encoder approximates the prediction errors by a trajectory basis before coding
+/// what is left frame by frame (a `bool`; default `true`; `false` is the paper's scheme).
+template <typename K> unspecified_type trajectory_basis(const K& k);
 /// Number of threads the encoder and the eigensolver of the diffusion distance may use (an
 /// `unsigned int`; default `std::thread::hardware_concurrency()`, and at least 1: 1 runs
 /// everything on the calling thread). Streams and results do not depend on it.

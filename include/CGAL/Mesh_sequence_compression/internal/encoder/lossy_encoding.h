@@ -1,9 +1,12 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The residual section of a lossy stream: the prediction errors of frames 1..F-1 against the
-// dequantized model (closed loop), quantized with the per-axis steps that the rate control
-// (rate_control.h) chooses so that the real size of the whole stream meets the target.
+// The residual sections of a lossy stream: the prediction errors of frames 1..F-1 against the
+// dequantized model (closed loop), first approximated by a trajectory basis (unless the
+// paper's scheme is asked for), then what is left quantized with the per-axis steps that the
+// rate control (rate_control.h) chooses so that the real size of the whole stream meets the
+// target. The basis's coefficient step follows the residual steps (their geometric mean):
+// in an orthonormal basis a uniform step is the rate-distortion optimum at high rate.
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_LOSSY_ENCODING_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_LOSSY_ENCODING_H
@@ -13,8 +16,10 @@
 #include <CGAL/Mesh_sequence_compression/internal/encoder/encoder_settings.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/rate_control.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/side_information.h>
+#include <CGAL/Mesh_sequence_compression/internal/encoder/trajectory_basis_fitting.h>
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/quantization.h>
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/residual_coder.h>
+#include <CGAL/Mesh_sequence_compression/internal/residual_coding/trajectory_basis.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/stream_header.h>
 
 #include <algorithm>
@@ -61,10 +66,22 @@ inline Prediction_errors prediction_errors(const Mesh_sequence& seq, const Side_
 struct Quantized_residuals
 {
   Section_payload section;
+  Section_payload basis_section;     // empty without a trajectory basis
+  std::vector<Basis_group> basis;    // the decoder's groups (empty without a trajectory basis)
+  std::size_t basis_group_frames = 0;
+  std::size_t basis_components = 0;  // summed over the groups
   std::vector<std::int32_t> values; // 3 V per frame 1..F-1
   double steps[3] = {1, 1, 1};
   std::size_t iterations = 0;        // complete residual codings run
   double minimum_bpvf = 0;           // the rate with every residual quantized to zero
+
+  /// the sections of the stream, in the order of the header made by make_stream_header().
+  std::vector<const Section_payload*> payloads(const Side_information& side) const
+  {
+    std::vector<const Section_payload*> p = {&side.reference, &side.keys, &side.transforms, &side.weights, &section};
+    if(!basis.empty()) p.push_back(&basis_section);
+    return p;
+  }
 };
 
 inline std::string format_rate(double x)
@@ -87,21 +104,66 @@ inline Quantized_residuals encode_residuals_at_rate(const Prediction_errors& err
   const std::size_t frames_per_chunk = default_frames_per_chunk(V);
   Quantized_residuals out;
   out.values.resize(n);
+  std::size_t group_frames = 0;
+  const std::vector<Trajectory_components> components =
+    settings.trajectory_basis ? grouped_trajectory_components(errors.residual.data(), V, coded, group_frames)
+                              : std::vector<Trajectory_components>();
+  std::vector<double> left; // the errors the basis leaves
+  if(!components.empty()) left.resize(n);
+  // Fits the basis of every group for the coefficient step `step` (none if infinite).
+  auto fit_basis = [&](double step) {
+    out.basis.clear();
+    out.basis_components = 0;
+    std::vector<std::vector<std::uint8_t> > groups;
+    for(const Trajectory_components& c : components) {
+      const Basis_group_levels q = quantize_trajectory_basis(c, step, settings.rounding);
+      groups.push_back(encode_basis_group(q, side.adjacency));
+      out.basis.push_back(dequantize_basis_group(q, V));
+      out.basis_components += q.components;
+      // What the basis leaves, by a matrix product: these values are only quantized, the
+      // reconstruction (reconstruct_sequence) adds the basis with the decoder's function.
+      const std::size_t n = c.frames, k = q.components;
+      Eigen::MatrixXd left_of_group = c.trajectories;
+      if(k > 0) {
+        const Basis_group& g = out.basis.back();
+        Eigen::MatrixXd C(static_cast<Eigen::Index>(V), static_cast<Eigen::Index>(k));
+        Eigen::MatrixXd B(static_cast<Eigen::Index>(3 * n), static_cast<Eigen::Index>(k));
+        for(std::size_t v = 0; v < V; ++v)
+          for(std::size_t j = 0; j < k; ++j) C(Eigen::Index(v), Eigen::Index(j)) = g.coefficients[v * k + j];
+        for(std::size_t t = 0; t < n; ++t)
+          for(std::size_t a = 0; a < 3; ++a)
+            for(std::size_t j = 0; j < k; ++j) B(Eigen::Index(a * n + t), Eigen::Index(j)) = g.rows[(t * 3 + a) * k + j];
+        left_of_group.noalias() -= C * B.transpose();
+      }
+      for(std::size_t t = 0; t < n; ++t) {
+        double* r = left.data() + 3 * V * (c.first + t);
+        for(std::size_t v = 0; v < V; ++v)
+          for(std::size_t a = 0; a < 3; ++a) r[3 * v + a] = left_of_group(Eigen::Index(v), Eigen::Index(a * n + t));
+      }
+    }
+    out.basis_group_frames = group_frames;
+    out.basis_section = write_basis_section(group_frames, groups);
+  };
+  const double* residual = components.empty() ? errors.residual.data() : left.data();
   double last_x = std::numeric_limits<double>::quiet_NaN();
   std::array<double, 3> base{{1, 1, 1}};
+  bool minimum_pass = true;
   // Codes the residuals with the steps base x 2^x; returns the stream's size in bits.
   auto evaluate = [&](double x) {
     for(int a = 0; a < 3; ++a) out.steps[a] = base[a] * std::exp2(x);
     const double inv[3] = {1 / out.steps[0], 1 / out.steps[1], 1 / out.steps[2]};
+    if(!components.empty()) // the minimum rate is that of no basis either
+      fit_basis(minimum_pass ? std::numeric_limits<double>::infinity()
+                             : std::cbrt(out.steps[0] * out.steps[1] * out.steps[2]));
     for(std::size_t j = 0; j < n; j += 3)
-      for(int a = 0; a < 3; ++a) out.values[j + a] = quantize_residual(errors.residual[j + a], inv[a], settings.rounding);
+      for(int a = 0; a < 3; ++a) out.values[j + a] = quantize_residual(residual[j + a], inv[a], settings.rounding);
     const auto coded_residuals = encode_residuals(side.adjacency, out.values.data(), V, coded, frames_per_chunk,
                                                   settings.threads);
     out.section = write_residual_section(out.steps, coded_residuals.first, frames_per_chunk, coded_residuals.second);
     last_x = x;
     ++out.iterations;
     settings.report("rate control", (std::min)(1.0, double(out.iterations) / 12.0));
-    return 8.0 * double(stream_size(header, {&side.reference, &side.keys, &side.transforms, &side.weights, &out.section}));
+    return 8.0 * double(stream_size(header, out.payloads(side)));
   };
 
   // Minimum rate: every residual quantized to zero.
@@ -109,6 +171,7 @@ inline Quantized_residuals encode_residuals_at_rate(const Prediction_errors& err
   base = {{zero_step, zero_step, zero_step}};
   const double minimum_bits = evaluate(0.0);
   out.minimum_bpvf = minimum_bits / (double(V) * double(F));
+  minimum_pass = false;
   if(minimum_bits > hi_ok)
     throw Invalid_input_error("Mesh_sequence_encoder: the target rate of " + format_rate(settings.target_bpvf)
                               + " bpvf is below the minimum achievable rate of " + format_rate(out.minimum_bpvf)
@@ -137,9 +200,16 @@ inline Mesh_sequence reconstruct_sequence(const Mesh_sequence& seq, const Side_i
   decoded.reserve_frames(F);
   decoded.append_frame(side.frame0.data());
   std::vector<double> frame(3 * V);
+  std::vector<double> prediction(3 * V);
   for(std::size_t i = 1; i < F; ++i) {
-    reconstruct_frame(errors.prediction.data() + 3 * V * (i - 1), q.values.data() + 3 * V * (i - 1), q.steps, V,
-                      frame.data());
+    const double* p = errors.prediction.data() + 3 * V * (i - 1);
+    if(!q.basis.empty()) { // the decoder's order: the motion prediction, then the basis
+      std::copy(p, p + 3 * V, prediction.begin());
+      add_basis_contribution(q.basis[(i - 1) / q.basis_group_frames], (i - 1) % q.basis_group_frames, V,
+                             prediction.data());
+      p = prediction.data();
+    }
+    reconstruct_frame(p, q.values.data() + 3 * V * (i - 1), q.steps, V, frame.data());
     decoded.append_frame(frame.data());
   }
   return decoded;

@@ -26,6 +26,9 @@ namespace Mesh_sequence_compression {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
+/// Whether a stream written with `settings` has a residual basis section.
+inline bool uses_trajectory_basis(const Encoder_settings& settings) { return settings.trajectory_basis && !settings.lossless; }
+
 /// The header of a stream of `seq` with `K` clusters; the section entries are filled when
 /// the stream is written.
 inline Stream_header make_stream_header(const Mesh_sequence& seq, std::size_t K, const Encoder_settings& settings)
@@ -40,7 +43,11 @@ inline Stream_header make_stream_header(const Mesh_sequence& seq, std::size_t K,
   header.residual_coder = settings.lossless ? lossless_float_residual_coder : context_rans_residual_coder;
   header.flags = settings.lossless ? std::uint8_t(lossless_stream_flag) : std::uint8_t(0);
   header.target_bpvf = settings.target_bpvf;
-  for(std::uint8_t id : {reference_mesh_section, key_vector_section, transforms_section, weights_section, residuals_section}) {
+  std::vector<std::uint8_t> ids = {reference_mesh_section, key_vector_section, transforms_section, weights_section,
+                                   residuals_section};
+  if(uses_trajectory_basis(settings)) ids.push_back(residual_basis_section);
+  header.format_version = uses_trajectory_basis(settings) ? 3 : 2;
+  for(std::uint8_t id : ids) {
     Section_entry e;
     e.id = id;
     header.sections.push_back(e);
@@ -73,7 +80,7 @@ inline Encoded_sequence encode_sequence(const Mesh_sequence& seq, const std::vec
   Stream_header header = make_stream_header(seq, K, settings);
 
   Encoded_sequence out;
-  Section_payload residuals;
+  Section_payload residuals, basis;
   if(settings.lossless) {
     residuals = encode_lossless_residuals(seq, side, K, settings, clock);
     stats.rate_control_iterations = 0;
@@ -88,11 +95,15 @@ inline Encoded_sequence encode_sequence(const Mesh_sequence& seq, const std::vec
     for(int a = 0; a < 3; ++a) stats.residual_steps[a] = q.steps[a];
     clock.lap("rate_control");
     out.reconstruction = reconstruct_sequence(seq, side, errors, q);
+    stats.trajectory_basis_components = q.basis_components;
     residuals = std::move(q.section);
+    basis = std::move(q.basis_section);
   }
 
   settings.report("writing", 0);
-  out.bytes = write_stream(header, {&side.reference, &side.keys, &side.transforms, &side.weights, &residuals});
+  std::vector<const Section_payload*> payloads = {&side.reference, &side.keys, &side.transforms, &side.weights, &residuals};
+  if(uses_trajectory_basis(settings)) payloads.push_back(&basis);
+  out.bytes = write_stream(header, payloads);
   out.reference_bytes = side.reference.bytes.size();
   stats.bytes = out.bytes.size();
   stats.section_bytes.clear();

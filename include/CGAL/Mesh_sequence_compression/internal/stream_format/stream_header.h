@@ -27,7 +27,10 @@ namespace Mesh_sequence_compression {
 namespace internal {
 
 constexpr std::uint8_t stream_magic[4] = {'M', 'S', 'Q', 'C'};
-constexpr std::uint16_t stream_format_version = 2;
+// Version 3 added the optional residual_basis section; a stream without it is written as
+// version 2, so the paper's scheme writes the streams it always wrote.
+constexpr std::uint16_t stream_format_version = 3;
+constexpr std::uint16_t oldest_stream_format_version = 2;
 
 // Limits a header must respect (far above any real animation, low enough that nothing
 // allocated from them can exhaust memory before the payload proves them plausible).
@@ -43,7 +46,8 @@ enum Section_id : std::uint8_t {
   key_vector_section = 2,     ///< vertex -> cluster
   transforms_section = 3,     ///< per-cluster, per-frame affine transforms
   weights_section = 4,        ///< per-vertex cluster weights
-  residuals_section = 5       ///< quantized prediction errors, chunked by groups of frames
+  residuals_section = 5,      ///< quantized prediction errors, chunked by groups of frames
+  residual_basis_section = 6  ///< trajectory basis of the prediction errors (version 3, optional)
 };
 
 inline const char* section_name(std::uint8_t id)
@@ -54,6 +58,7 @@ inline const char* section_name(std::uint8_t id)
   case transforms_section: return "transforms";
   case weights_section: return "weights";
   case residuals_section: return "residuals";
+  case residual_basis_section: return "residual_basis";
   default: return "unknown";
   }
 }
@@ -150,7 +155,8 @@ inline std::vector<std::uint8_t> write_stream(Stream_header& header, const std::
   std::vector<std::uint8_t> out;
   Byte_writer w(out);
   w.write_bytes(stream_magic, 4);
-  w.write_u16(stream_format_version);
+  CGAL_precondition(header.format_version >= oldest_stream_format_version && header.format_version <= stream_format_version);
+  w.write_u16(header.format_version);
   w.write_u32(static_cast<std::uint32_t>(body.size()));
   w.write_bytes(body);
   w.write_u32(crc32(out));
@@ -199,8 +205,9 @@ inline Stream_header read_stream_header(const std::uint8_t* data, std::size_t si
   Byte_reader r(data, size, who + " header");
   r.read_bytes(4);
   const std::uint16_t version = r.read_u16();
-  if(version != stream_format_version)
-    throw Corrupted_stream_error(who + ": unsupported format version " + std::to_string(version) + " (this decoder reads version "
+  if(version < oldest_stream_format_version || version > stream_format_version)
+    throw Corrupted_stream_error(who + ": unsupported format version " + std::to_string(version) + " (this decoder reads versions "
+                                 + std::to_string(oldest_stream_format_version) + " to "
                                  + std::to_string(stream_format_version) + ")");
   const std::uint32_t body_size = r.read_u32();
   if(body_size > max_header_bytes)
@@ -256,6 +263,8 @@ inline Stream_header read_stream_header(const std::uint8_t* data, std::size_t si
     if(s.checked > s.length) b.fail("checked length beyond the section");
     s.offset = offset;
     if(h.find(s.id) != nullptr) b.fail("section " + std::string(section_name(s.id)) + " appears twice");
+    if(s.id == residual_basis_section && (version < 3 || (h.flags & lossless_stream_flag) != 0))
+      b.fail("a residual basis in a version 2 or lossless stream");
     if(s.length > stream_size || offset + s.length > stream_size)
       throw Corrupted_stream_error(who + ": truncated stream (section " + section_name(s.id) + " ends at byte "
                                    + std::to_string(offset + s.length) + ", the stream has " + std::to_string(stream_size)
