@@ -25,6 +25,9 @@
 // by V (F - 1). What each rate includes (all include
 // the connectivity and the vertex order; none keeps the triangle order unless said):
 //   ours               the whole stream; frame 0 = header + reference_mesh section
+//   ours_no_connectivity  the same codec with omit_connectivity: no connectivity, no vertex order
+//                      (for a receiver that has the mesh; the one method that does not pay them);
+//                      frame 0 = header + reference_mesh section (frame 0 and a connectivity hash)
 //   grid_temporal      its stream + the static mesh coder's connectivity bytes (the floor:
 //                      temporal prediction only)
 //   dynapack_elp       its stream (Dynapack, ELP predictor) + the static mesh coder's connectivity bytes
@@ -169,7 +172,7 @@ std::vector<Rd_sample> samples(const std::vector<Row>& rows, const std::string& 
 void usage()
 {
   std::cerr << "usage: rd_benchmark --data DIR [--sequence NAME ...] [--method NAME ...] --csv OUT.csv [--all-points]\n"
-               "methods: ours grid_temporal dynapack_elp dynapack_replica dynapack_adaptive coddyac\n"
+               "methods: ours ours_no_connectivity grid_temporal dynapack_elp dynapack_replica dynapack_adaptive coddyac\n"
                "         pca_alexa_mueller pca_coddyac draco_per_frame meshopt_delta meshopt_zstd\n";
 }
 
@@ -200,6 +203,7 @@ int main(int argc, char** argv)
   auto pca_cache = std::make_shared<Pca_decomposition_cache>();
   std::vector<std::unique_ptr<Rd_method> > methods;
   methods.emplace_back(new Ours_method());
+  methods.emplace_back(new Ours_method(Ours_method().targets(), 30, true)); // ours_no_connectivity
   methods.emplace_back(new Grid_temporal_method());
   methods.emplace_back(new Dynapack_method(Dynapack_predictor::elp));
   methods.emplace_back(new Dynapack_method(Dynapack_predictor::replica));

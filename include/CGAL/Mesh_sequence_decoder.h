@@ -89,9 +89,10 @@ public:
     read_header();
   }
 
-  /// copies the decoder: the copy shares the stream's bytes, not the decoded sections.
+  /// copies the decoder: the copy shares the stream's bytes and the connectivity given to
+  /// `set_reference_connectivity()`, not the decoded sections.
   Mesh_sequence_decoder(const Mesh_sequence_decoder& other)
-    : bytes_(other.bytes_), header_(other.header_), state_(new State)
+    : bytes_(other.bytes_), header_(other.header_), state_(new State), connectivity_(other.connectivity_)
   {}
 
   /// makes this decoder a copy of `other` (see the copy constructor).
@@ -101,6 +102,7 @@ public:
       bytes_ = other.bytes_;
       header_ = other.header_;
       state_.reset(new State);
+      connectivity_ = other.connectivity_;
     }
     return *this;
   }
@@ -142,13 +144,103 @@ public:
     return out;
   }
 
+  /// returns `false` if the stream was encoded without its connectivity (named parameter
+  /// `omit_connectivity`): nothing is decoded before the receiver's mesh is given to
+  /// `set_reference_connectivity()`.
+  bool has_connectivity() const
+  {
+    return (header_.flags & Mesh_sequence_compression::internal::no_connectivity_stream_flag) == 0;
+  }
+  /// returns `true` if the connectivity is known: the stream carries it, or it was given to
+  /// `set_reference_connectivity()`.
+  bool knows_connectivity() const { return has_connectivity() || connectivity_ != nullptr; }
+
+  /// returns the 64-bit hash of the connectivity the stream was encoded with (vertex count and
+  /// triangles, whatever their order and first vertex; see the user manual, "Bitstream"): the one
+  /// stored in a stream without connectivity, else that of the decoded triangles.
+  /// \throws Mesh_sequence_compression::Corrupted_stream_error if the reference mesh section is corrupted.
+  std::uint64_t connectivity_hash() const
+  {
+    namespace MSCI = Mesh_sequence_compression::internal;
+    if(has_connectivity())
+      return MSCI::connectivity_hash(number_of_vertices(), MSCI::canonical_triangles(reference().triangles));
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    return MSCI::stored_connectivity_hash(payload_locked(MSCI::reference_mesh_section), length(MSCI::reference_mesh_section));
+  }
+
+  /// gives the decoder of a stream without connectivity (`has_connectivity()` is `false`) the
+  /// receiver's triangles, as vertex indices in `[0, number_of_vertices())`. Their order and
+  /// first vertex do not matter; their orientation and vertex indices must be those of the
+  /// encoded mesh. They are the triangles of what the decoder returns afterwards (in this order).
+  /// Not to be called while another thread uses the decoder.
+  /// \throws Mesh_sequence_compression::Invalid_input_error if the stream carries its connectivity, or if
+  /// the triangle count, an index or the connectivity hash does not match the stream's.
+  /// \throws Mesh_sequence_compression::Corrupted_stream_error if the reference mesh section is corrupted.
+  void set_reference_connectivity(const std::vector<Mesh_sequence_compression::Mesh_sequence::Triangle>& triangles)
+  {
+    namespace MSC = Mesh_sequence_compression;
+    const std::string who = "Mesh_sequence_decoder::set_reference_connectivity: ";
+    if(has_connectivity())
+      throw MSC::Invalid_input_error(who + "the stream carries its own connectivity (it was not encoded with omit_connectivity)");
+    const std::size_t V = number_of_vertices();
+    if(triangles.size() != number_of_triangles())
+      throw MSC::Invalid_input_error(who + "the mesh has " + std::to_string(triangles.size()) + " triangles, the stream was "
+                                     + "encoded with " + std::to_string(number_of_triangles()));
+    for(std::size_t f = 0; f < triangles.size(); ++f) {
+      const MSC::Mesh_sequence::Triangle& t = triangles[f];
+      if(t[0] >= V || t[1] >= V || t[2] >= V || t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+        throw MSC::Invalid_input_error(who + "triangle " + std::to_string(f) + " repeats a vertex or refers to one "
+                                       + "outside the stream's " + std::to_string(V) + " vertices");
+    }
+    const std::uint64_t h = MSC::internal::connectivity_hash(V, MSC::internal::canonical_triangles(triangles));
+    const std::uint64_t stored = connectivity_hash();
+    if(h != stored)
+      throw MSC::Invalid_input_error(who + "the mesh's connectivity (hash " + hex(h) + ") is not the one the stream was "
+                                     + "encoded with (hash " + hex(stored) + "): other triangles, another orientation "
+                                     + "or another vertex order");
+    connectivity_ = std::make_shared<const std::vector<MSC::Mesh_sequence::Triangle> >(triangles);
+    state_.reset(new State);
+  }
+
+  /// gives the decoder of a stream without connectivity the receiver's mesh `tm`: vertex `i` of
+  /// the stream is the vertex of index `i` in the vertex index map (as for the encoder).
+  /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+  /// \tparam NamedParameters a sequence of named parameters
+  /// \param tm the receiver's mesh
+  /// \param np optional named parameters among:
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{vertex_index_map}
+  ///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index in
+  ///                           `[0, num_vertices(tm))`: the vertex order the encoder was given}
+  ///     \cgalParamDefault{an automatically indexed internal map}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  /// \throws Mesh_sequence_compression::Invalid_input_error as the other overload, and if `tm` does not
+  /// have `number_of_vertices()` vertices or has a face that is not a triangle.
+  template <typename TriangleMesh,
+            typename NamedParameters = Mesh_sequence_compression::parameters::Default_named_parameters>
+  void set_reference_connectivity(const TriangleMesh& tm,
+                                  const NamedParameters& np = Mesh_sequence_compression::parameters::default_values())
+  {
+    namespace MSC = Mesh_sequence_compression;
+    if(std::size_t(num_vertices(tm)) != number_of_vertices())
+      throw MSC::Invalid_input_error("Mesh_sequence_decoder::set_reference_connectivity: the mesh has "
+                                     + std::to_string(num_vertices(tm)) + " vertices, the stream was encoded with "
+                                     + std::to_string(number_of_vertices()));
+    std::vector<MSC::Mesh_sequence::Triangle> triangles;
+    if(!MSC::internal::triangles_by_index(tm, CGAL::get_initialized_vertex_index_map(tm, np), triangles))
+      throw MSC::Invalid_input_error("Mesh_sequence_decoder::set_reference_connectivity: the mesh has a face that is not a triangle");
+    set_reference_connectivity(triangles);
+  }
+
   /// returns the cluster of each vertex (the key vector).
   /// \throws Mesh_sequence_compression::Corrupted_stream_error if the sections needed are corrupted.
   const std::vector<std::uint32_t>& key_vector() const { return model().cluster; }
 
   /// decodes the connectivity and frame 0 into `tm`, which is cleared first: vertex `i` of the
   /// stream is the `i`-th vertex added to `tm`. The faces are those of the encoded mesh, with
-  /// their orientation, possibly in another order.
+  /// their orientation, possibly in another order (for a stream without connectivity, those given
+  /// to `set_reference_connectivity()`, in their order).
   /// \tparam TriangleMesh a model of `MutableFaceGraph` and `FaceListGraph`
   /// \tparam NamedParameters a sequence of named parameters
   /// \param tm the mesh to fill
@@ -161,6 +253,8 @@ public:
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   /// \throws Mesh_sequence_compression::Corrupted_stream_error if the reference mesh section is corrupted.
+  /// \throws Mesh_sequence_compression::Invalid_input_error if the stream has no connectivity and none was
+  /// given to `set_reference_connectivity()` (so do every function decoding frames or the key vector).
   template <typename TriangleMesh,
             typename NamedParameters = Mesh_sequence_compression::parameters::Default_named_parameters>
   void decode_reference_mesh(TriangleMesh& tm,
@@ -287,6 +381,14 @@ private:
         + ") of a sequence of " + std::to_string(number_of_frames()) + " frames");
   }
 
+  static std::string hex(std::uint64_t x)
+  {
+    static const char digits[] = "0123456789abcdef";
+    std::string s = "0x";
+    for(int i = 15; i >= 0; --i) s += digits[(x >> (4 * i)) & 15];
+    return s;
+  }
+
   void read_header()
   {
     const std::vector<std::uint8_t>& b = *bytes_;
@@ -386,6 +488,15 @@ private:
   const Reference_frame& reference_locked() const
   {
     namespace MSCI = Mesh_sequence_compression::internal;
+    if(!state_->reference && !has_connectivity()) {
+      if(!connectivity_)
+        throw Mesh_sequence_compression::Invalid_input_error(
+          "Mesh_sequence_decoder: the stream was encoded without its connectivity (omit_connectivity, encode "
+          "--no-connectivity): give the receiver's mesh to set_reference_connectivity() before decoding");
+      state_->reference.reset(new Reference_frame(MSCI::decode_reference_geometry(
+        payload_locked(MSCI::reference_mesh_section), length(MSCI::reference_mesh_section), number_of_vertices(),
+        *connectivity_, header_.reference_bits)));
+    }
     if(!state_->reference)
       state_->reference.reset(new Reference_frame(MSCI::decode_reference_frame(
         payload_locked(MSCI::reference_mesh_section), length(MSCI::reference_mesh_section), number_of_vertices(),
@@ -462,6 +573,7 @@ private:
   std::shared_ptr<const std::vector<std::uint8_t> > bytes_;
   Mesh_sequence_compression::internal::Stream_header header_;
   std::unique_ptr<State> state_;
+  std::shared_ptr<const std::vector<Mesh_sequence_compression::Mesh_sequence::Triangle> > connectivity_; // the receiver's
 };
 
 } // namespace CGAL

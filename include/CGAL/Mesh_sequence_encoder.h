@@ -66,7 +66,8 @@ std::vector<std::uint32_t> segment_for_encoding(const std::shared_ptr<const Inde
 /// transforms and per-vertex weights over the vertex's own and adjacent clusters (quantized
 /// with `side_information_quantization_bits`), and the quantized prediction errors of frames
 /// 1 to `F-1`, whose quantizer steps the rate control chooses so that the *real* stream size
-/// meets `target_bpvf` (see the user manual, \ref PkgMeshSequenceCompressionCodec).
+/// meets `target_bpvf` (see the user manual, \ref PkgMeshSequenceCompressionCodec). With
+/// `omit_connectivity`, the connectivity is left out for a receiver that holds the mesh.
 ///
 /// Vertex `i` is the vertex of index `i` in the vertex index map of the reference mesh, and
 /// stays vertex `i` after decoding. Encoding is deterministic: the same input and parameters
@@ -104,6 +105,16 @@ public:
   ///                           included: each coordinate's prediction error is coded as sign, exponent and mantissa
   ///                           relative to the float32 rounding of its prediction; `target_bpvf` is then ignored
   ///                           (no rate control). Every coordinate must be a float32 value (as read from PC2)}
+  ///     \cgalParamType{`bool`}
+  ///     \cgalParamDefault{`false`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{omit_connectivity}
+  ///     \cgalParamDescription{if `true`, the stream leaves out the connectivity and the vertex order, for a receiver
+  ///                           that already holds the mesh (point caches applied to a mesh it has): the reference mesh
+  ///                           section then holds a 64-bit hash of the connectivity (vertex count and triangles, whatever
+  ///                           their order and first vertex) and frame 0, coded along the traversal of the triangles; the
+  ///                           decoder must be given the mesh with `Mesh_sequence_decoder::set_reference_connectivity()`,
+  ///                           which refuses one of another connectivity. `target_bpvf` counts the smaller stream}
   ///     \cgalParamType{`bool`}
   ///     \cgalParamDefault{`false`}
   ///   \cgalParamNEnd
@@ -221,6 +232,8 @@ public:
       if(b < 4 || b > 24)
         throw MSC::Invalid_input_error("Mesh_sequence_encoder: quantization bits must be in [4, 24], got " + std::to_string(b));
     settings_.lossless = bool(choose_parameter(get_parameter(np, MSC::internal_np::lossless), settings_.lossless));
+    settings_.omit_connectivity =
+      bool(choose_parameter(get_parameter(np, MSC::internal_np::omit_connectivity), settings_.omit_connectivity));
     settings_.progress = choose_parameter(get_parameter(np, MSC::internal_np::progress_callback),
                                           std::function<void(const char*, double)>());
     settings_.threads = MSC::internal::number_of_threads(np);
@@ -272,6 +285,8 @@ public:
   double target_bpvf() const { return settings_.target_bpvf; }
   /// returns `true` if the encoder works losslessly (named parameter `lossless`).
   bool lossless() const { return settings_.lossless; }
+  /// returns `true` if the stream leaves out the connectivity (named parameter `omit_connectivity`).
+  bool omit_connectivity() const { return settings_.omit_connectivity; }
 
   /// encodes the animation `frames` (every frame, frame 0 first; vertex `i` in the vertex order
   /// of the reference mesh) and writes the stream to `os`.

@@ -63,7 +63,7 @@ endif()
 
 # The command-line tool, end to end on the shipped sample.
 if(TARGET mesh_sequence_codec AND TARGET make_sample_sequence)
-  foreach(step stats compare errors codec)
+  foreach(step stats compare errors codec no_connectivity)
     add_test(NAME cli_${step}
              COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:mesh_sequence_codec>
                      -DSAMPLE=$<TARGET_FILE:make_sample_sequence>

@@ -81,12 +81,14 @@ std::vector<std::size_t> octant_clusters(const MSC::Mesh_sequence& seq)
 }
 
 // Encodes with a caller-given segmentation (vector-backed map: Surface_mesh indices convert to size_t).
+// With `omit_connectivity`, the stream leaves the connectivity out.
 std::string encode_with(const MSC::Mesh_sequence& seq, const std::vector<std::size_t>& clusters, double bpvf,
-                        MSC::Mesh_sequence_encoding_statistics* stats = nullptr)
+                        MSC::Mesh_sequence_encoding_statistics* stats = nullptr, bool omit_connectivity = false)
 {
   const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
   CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-    sm, MSC::parameters::target_bpvf(bpvf).vertex_cluster_map(CGAL::make_property_map(clusters)));
+    sm, MSC::parameters::target_bpvf(bpvf).vertex_cluster_map(CGAL::make_property_map(clusters))
+          .omit_connectivity(omit_connectivity));
   std::ostringstream os;
   const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(seq, os);
   if(stats) *stats = s;
@@ -143,11 +145,12 @@ bool same_float32_bits(const MSC::Mesh_sequence& a, const MSC::Mesh_sequence& b)
 }
 
 std::string encode_lossless(const MSC::Mesh_sequence& seq, const std::vector<std::size_t>& clusters,
-                            MSC::Mesh_sequence_encoding_statistics* stats = nullptr)
+                            MSC::Mesh_sequence_encoding_statistics* stats = nullptr, bool omit_connectivity = false)
 {
   const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
   CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
-    sm, MSC::parameters::lossless(true).target_bpvf(0.01).vertex_cluster_map(CGAL::make_property_map(clusters)));
+    sm, MSC::parameters::lossless(true).target_bpvf(0.01).vertex_cluster_map(CGAL::make_property_map(clusters))
+          .omit_connectivity(omit_connectivity));
   std::ostringstream os;
   const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(seq, os);
   if(stats) *stats = s;
@@ -890,6 +893,226 @@ MSC_TEST_CASE("invariance: units 1e-6 to 1e6 and offsets of 1e1 to 1e3 diagonals
 }
 
 // ------------------------------------------------------------------- shared data
+
+// A receiver that already has the mesh (issue 13): streams without the connectivity.
+namespace {
+
+bool same_coordinates(const MSC::Mesh_sequence& a, const MSC::Mesh_sequence& b)
+{
+  return a.coordinates().size() == b.coordinates().size()
+         && std::memcmp(a.coordinates().data(), b.coordinates().data(), a.coordinates().size() * sizeof(double)) == 0;
+}
+
+// The triangles of `seq` in another order (reversed), each rotated (by its index mod 3).
+std::vector<MSC::Mesh_sequence::Triangle> shuffled_triangles(const MSC::Mesh_sequence& seq)
+{
+  std::vector<MSC::Mesh_sequence::Triangle> t(seq.triangles().rbegin(), seq.triangles().rend());
+  for(std::size_t i = 0; i < t.size(); ++i)
+    for(std::size_t r = 0; r < i % 3; ++r) t[i] = {{t[i][1], t[i][2], t[i][0]}};
+  return t;
+}
+
+std::size_t section_size(const CGAL::Mesh_sequence_decoder& d, const std::string& name)
+{
+  for(const auto& s : d.sections())
+    if(s.name == name) return s.bytes;
+  return 0;
+}
+
+// Two components (a tetrahedron, a strip of two triangles) and an isolated vertex, moving.
+MSC::Mesh_sequence small_two_component_sequence()
+{
+  MSC::Mesh_sequence seq(9, {{{0, 1, 2}}, {{0, 3, 1}}, {{1, 3, 2}}, {{0, 2, 3}}, {{4, 5, 6}}, {{5, 7, 6}}});
+  for(std::size_t f = 0; f < 6; ++f) {
+    const double s = 0.1 * double(f), c = std::cos(s), n = std::sin(s);
+    std::vector<double> xyz = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 3, 0, 0, 4, 0, 0, 3, 1, 0, 4, 1, 0, -2, -2, -2};
+    for(std::size_t v = 0; v < 9; ++v) {
+      const double x = xyz[3 * v], y = xyz[3 * v + 1];
+      xyz[3 * v] = c * x - n * y + s;
+      xyz[3 * v + 1] = n * x + c * y + (v >= 4 ? s * s : 0);
+    }
+    seq.append_frame(xyz.data());
+  }
+  return seq;
+}
+
+Surface_mesh surface_mesh_with_isolated_vertices(const MSC::Mesh_sequence& seq)
+{
+  Surface_mesh sm;
+  std::vector<Surface_mesh::Vertex_index> vs;
+  for(std::size_t v = 0; v < seq.number_of_vertices(); ++v) vs.push_back(sm.add_vertex(seq.point<Epick::Point_3>(0, v)));
+  for(const auto& t : seq.triangles()) sm.add_face(vs[t[0]], vs[t[1]], vs[t[2]]);
+  return sm;
+}
+
+} // namespace
+
+MSC_TEST_CASE("no connectivity: smaller stream, decodes with the receiver's mesh as the encoder reconstructed, any triangle order")
+{
+  const MSC::Mesh_sequence& seq = sample();
+  MSC::Mesh_sequence_encoding_statistics full_stats, stats;
+  const std::string full = encode_with(seq, octant_clusters(seq), 5.0, &full_stats);
+  const std::string bytes = encode_with(seq, octant_clusters(seq), 5.0, &stats, true);
+  MSC_CHECK(within_window(stats.bpvf, 5.0));
+  const CGAL::Mesh_sequence_decoder f(to_bytes(full));
+  CGAL::Mesh_sequence_decoder d(to_bytes(bytes));
+  MSC_CHECK(f.has_connectivity() && f.knows_connectivity() && !d.has_connectivity() && !d.knows_connectivity());
+  // At the same rate the residuals get what the connectivity cost; the reference section shrinks.
+  const std::size_t full_reference = section_size(f, "reference_mesh"), reference = section_size(d, "reference_mesh");
+  std::cout << "  sample at 5 bpvf: reference_mesh " << full_reference << " -> " << reference << " bytes" << std::endl;
+  MSC_CHECK(reference + 300 < full_reference);
+  MSC_CHECK(stats.bpvf_without_frame0 > full_stats.bpvf_without_frame0);
+  // Nothing decodes before the mesh is given; the message names the missing step.
+  MSC_CHECK_THROWS(d.decode(), MSC::Invalid_input_error, "set_reference_connectivity()");
+  MSC_CHECK_THROWS(d.key_vector(), MSC::Invalid_input_error, "without its connectivity");
+  Polyhedron p;
+  MSC_CHECK_THROWS(d.decode_reference_mesh(p), MSC::Invalid_input_error, "set_reference_connectivity()");
+  // The stored hash is the full stream's connectivity's.
+  MSC_CHECK(d.connectivity_hash() == f.connectivity_hash());
+
+  d.set_reference_connectivity(seq.triangles());
+  MSC_CHECK(d.knows_connectivity());
+  const MSC::Mesh_sequence decoded = d.decode();
+  MSC_CHECK(decoded.triangles() == seq.triangles());
+  MSC_CHECK(MSC::kg_error(seq, decoded) == stats.kg_error); // the encoder's reconstruction, exactly
+  MSC_CHECK(MSC::rmse(seq, decoded) == stats.rmse);
+  // Frame 0 is the same quantized geometry in both modes.
+  const MSC::Mesh_sequence full_decoded = decode_string(full);
+  MSC_CHECK(std::memcmp(decoded.frame(0), full_decoded.frame(0), 3 * seq.number_of_vertices() * sizeof(double)) == 0);
+  d.decode_reference_mesh(p);
+  MSC_CHECK(num_vertices(p) == seq.number_of_vertices() && num_faces(p) == seq.number_of_triangles());
+
+  // Any order and first vertex of the triangles, a Surface_mesh or a Polyhedron: the same frames.
+  CGAL::Mesh_sequence_decoder d2(to_bytes(bytes));
+  d2.set_reference_connectivity(shuffled_triangles(seq));
+  MSC_CHECK(same_coordinates(d2.decode(), decoded));
+  MSC_CHECK(d2.decode().triangles() == shuffled_triangles(seq));
+  CGAL::Mesh_sequence_decoder d3(to_bytes(bytes));
+  d3.set_reference_connectivity(mesh_of<Surface_mesh>(seq));
+  MSC_CHECK(same_coordinates(d3.decode(), decoded));
+  CGAL::Mesh_sequence_decoder d4(to_bytes(bytes));
+  d4.set_reference_connectivity(mesh_of<Polyhedron>(seq));
+  MSC_CHECK(same_coordinates(d4.decode_frames(40, 48), d.decode_frames(40, 48)));
+  // A copy keeps the connectivity given.
+  const CGAL::Mesh_sequence_decoder copy(d);
+  MSC_CHECK(same_coordinates(copy.decode(), decoded));
+  CGAL::Mesh_sequence_decoder assigned(to_bytes(full));
+  assigned = d;
+  MSC_CHECK(!assigned.has_connectivity() && same_coordinates(assigned.decode(), decoded));
+
+  // Lossless without the connectivity: bit for bit.
+  const MSC::Mesh_sequence s32 = to_float32(seq);
+  const std::string lossless = encode_lossless(s32, octant_clusters(seq), nullptr, true);
+  MSC_CHECK(lossless.size() < encode_lossless(s32, octant_clusters(seq)).size());
+  CGAL::Mesh_sequence_decoder l(to_bytes(lossless));
+  MSC_CHECK(l.lossless() && !l.has_connectivity());
+  l.set_reference_connectivity(shuffled_triangles(seq));
+  MSC_CHECK(same_float32_bits(l.decode(), s32));
+}
+
+MSC_TEST_CASE("no connectivity: another connectivity is refused (a triangle flipped, an index changed, counts), clear errors")
+{
+  const MSC::Mesh_sequence& seq = sample();
+  const std::string bytes = encode_with(seq, octant_clusters(seq), 5.0, nullptr, true);
+  CGAL::Mesh_sequence_decoder d(to_bytes(bytes));
+  auto t = seq.triangles();
+  std::swap(t[17][1], t[17][2]); // flipped
+  MSC_CHECK_THROWS(d.set_reference_connectivity(t), MSC::Invalid_input_error, "is not the one the stream was encoded with");
+  t = seq.triangles();
+  for(std::size_t v = 0; v < seq.number_of_vertices(); ++v) // one index changed, to a vertex not in the triangle
+    if(v != t[5][0] && v != t[5][1] && v != t[5][2]) { t[5][0] = v; break; }
+  MSC_CHECK_THROWS(d.set_reference_connectivity(t), MSC::Invalid_input_error, "hash");
+  t = seq.triangles();
+  t.pop_back();
+  MSC_CHECK_THROWS(d.set_reference_connectivity(t), MSC::Invalid_input_error, "1279 triangles, the stream was encoded with 1280");
+  t = seq.triangles();
+  t.push_back(t.front());
+  MSC_CHECK_THROWS(d.set_reference_connectivity(t), MSC::Invalid_input_error, "1281 triangles");
+  t = seq.triangles();
+  t[3][2] = seq.number_of_vertices();
+  MSC_CHECK_THROWS(d.set_reference_connectivity(t), MSC::Invalid_input_error, "outside the stream's 642 vertices");
+  t = seq.triangles();
+  t[3][2] = t[3][0];
+  MSC_CHECK_THROWS(d.set_reference_connectivity(t), MSC::Invalid_input_error, "repeats a vertex");
+  // Vertex order: the same mesh with two vertices swapped.
+  t = seq.triangles();
+  for(auto& x : t)
+    for(std::size_t& v : x) v = v == 0 ? 1 : (v == 1 ? 0 : v);
+  MSC_CHECK_THROWS(d.set_reference_connectivity(t), MSC::Invalid_input_error, "hash");
+  Surface_mesh sm = mesh_of<Surface_mesh>(seq);
+  sm.add_vertex(Epick::Point_3(0, 0, 0));
+  MSC_CHECK_THROWS(d.set_reference_connectivity(sm), MSC::Invalid_input_error, "643 vertices, the stream was encoded with 642");
+  // Refused connectivities left the decoder waiting for the right one.
+  MSC_CHECK_THROWS(d.decode_frames(1, 2), MSC::Invalid_input_error, "set_reference_connectivity()");
+  // A stream with its connectivity takes none.
+  CGAL::Mesh_sequence_decoder f(to_bytes(encode_with(seq, octant_clusters(seq), 5.0)));
+  MSC_CHECK_THROWS(f.set_reference_connectivity(seq.triangles()), MSC::Invalid_input_error, "carries its own connectivity");
+
+  // A damaged hash: the section CRC catches it, and behind a valid CRC the hash check does.
+  const CGAL::Mesh_sequence_decoder ok(to_bytes(bytes));
+  const std::size_t hash_at = ok.sections()[0].bytes; // the reference section starts with the hash
+  std::vector<std::uint8_t> b = to_bytes(bytes);
+  b[hash_at + 3] ^= 0x10;
+  CGAL::Mesh_sequence_decoder damaged(b);
+  MSC_CHECK_THROWS(damaged.set_reference_connectivity(seq.triangles()), MSC::Corrupted_stream_error, "CRC mismatch");
+  msc_test::fix_stream_crcs(b);
+  CGAL::Mesh_sequence_decoder forged(b);
+  MSC_CHECK_THROWS(forged.set_reference_connectivity(seq.triangles()), MSC::Invalid_input_error, "hash");
+  // Damaged geometry behind valid CRCs fails cleanly or decodes something; truncations and bit flips are caught.
+  for(int trial = 0; trial < 8; ++trial) {
+    std::vector<std::uint8_t> g = to_bytes(bytes);
+    for(std::size_t k = 8 + 49 * (trial % 2); k < ok.sections()[1].bytes; k += 1 + trial * 5) g[hash_at + k] ^= std::uint8_t(0x3C + 11 * trial + k);
+    msc_test::fix_stream_crcs(g);
+    try {
+      CGAL::Mesh_sequence_decoder x(g);
+      x.set_reference_connectivity(seq.triangles());
+      (void)x.decode();
+    } catch(const MSC::Corrupted_stream_error&) {
+    }
+  }
+  std::size_t failures = 0, tries = 0;
+  for(std::size_t i = 0; i < bytes.size(); i += (i < 300 ? 1 : 37)) {
+    std::vector<std::uint8_t> x = to_bytes(bytes);
+    x[i] ^= std::uint8_t(1u << (i % 8));
+    ++tries;
+    try {
+      CGAL::Mesh_sequence_decoder y(x);
+      if(y.has_connectivity()) continue; // not reached: the header CRC
+      y.set_reference_connectivity(seq.triangles());
+      (void)y.decode();
+    } catch(const MSC::Corrupted_stream_error&) { ++failures; }
+  }
+  MSC_CHECK(failures == tries);
+}
+
+MSC_TEST_CASE("no connectivity: a small mesh of two components and an isolated vertex, both modes, lossy and lossless")
+{
+  const MSC::Mesh_sequence seq = small_two_component_sequence();
+  const Surface_mesh sm = surface_mesh_with_isolated_vertices(seq);
+  const std::vector<std::size_t> clusters = {0, 0, 0, 0, 1, 1, 1, 1, 0};
+  for(bool omit : {false, true}) {
+    std::ostringstream os;
+    CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+      sm, MSC::parameters::target_bpvf(300).vertex_cluster_map(CGAL::make_property_map(clusters)).omit_connectivity(omit));
+    MSC_CHECK(encoder.omit_connectivity() == omit);
+    const MSC::Mesh_sequence_encoding_statistics stats = encoder.encode(seq, os);
+    CGAL::Mesh_sequence_decoder d(to_bytes(os.str()));
+    MSC_CHECK(d.has_connectivity() == !omit);
+    if(omit) d.set_reference_connectivity(sm);
+    const MSC::Mesh_sequence decoded = d.decode();
+    MSC_CHECK(MSC::rmse(seq, decoded) == stats.rmse);
+    MSC_CHECK(same_triangles(decoded.triangles(), seq.triangles()));
+    std::cout << "  small mesh, " << (omit ? "without" : "with") << " connectivity: " << os.str().size() << " bytes, RMSE "
+              << stats.rmse << std::endl;
+    std::ostringstream ls;
+    CGAL::Mesh_sequence_encoder<Surface_mesh>(
+      sm, MSC::parameters::lossless(true).vertex_cluster_map(CGAL::make_property_map(clusters)).omit_connectivity(omit))
+      .encode(to_float32(seq), ls);
+    CGAL::Mesh_sequence_decoder l(to_bytes(ls.str()));
+    if(omit) l.set_reference_connectivity(shuffled_triangles(seq));
+    MSC_CHECK(same_float32_bits(l.decode(), to_float32(seq)));
+  }
+}
 
 MSC_TEST_CASE("data/rate control and round trips on the shared sequences, 2 to 12 bpvf")
 {

@@ -7,10 +7,12 @@
 
 #include "test_support.h"
 
+#include <CGAL/Mesh_sequence_compression/internal/reference_frame/reference_frame_coding.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/chunk_index.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/stream_header.h>
 #include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -270,6 +272,35 @@ MSC_TEST_CASE("container/round_trip")
   const std::vector<std::uint8_t> lb = MI::write_stream(l.header, p);
   const MI::Stream_header lh = read(lb);
   MSC_CHECK(lh.residual_coder == MI::lossless_float_residual_coder && lh.flags == MI::lossless_stream_flag);
+
+  // Without the connectivity (omit_connectivity), lossy and lossless.
+  for(std::uint8_t flags : {std::uint8_t(MI::no_connectivity_stream_flag),
+                            std::uint8_t(MI::no_connectivity_stream_flag | MI::lossless_stream_flag)}) {
+    Test_stream n = test_stream();
+    n.header.flags = flags;
+    if(flags & MI::lossless_stream_flag) n.header.residual_coder = MI::lossless_float_residual_coder;
+    std::vector<const MI::Section_payload*> q;
+    for(const auto& x : n.payloads) q.push_back(&x);
+    MSC_CHECK(read(MI::write_stream(n.header, q)).flags == flags);
+  }
+}
+
+MSC_TEST_CASE("connectivity_hash: independent of triangle order and first vertex, not of orientation, indices, counts")
+{
+  typedef std::vector<std::array<std::size_t, 3> > Triangles;
+  const Triangles t = {{{0, 1, 2}}, {{0, 3, 1}}, {{1, 3, 2}}, {{0, 2, 3}}};
+  auto hash = [](std::size_t V, const Triangles& x) { return MI::connectivity_hash(V, MI::canonical_triangles(x)); };
+  const std::uint64_t h = hash(4, t);
+  MSC_CHECK(hash(4, {{{3, 1, 0}}, {{2, 0, 1}}, {{0, 2, 3}}, {{3, 2, 1}}}) == h); // permuted and rotated
+  MSC_CHECK(hash(4, {{{0, 2, 1}}, {{0, 3, 1}}, {{1, 3, 2}}, {{0, 2, 3}}}) != h); // one triangle flipped
+  MSC_CHECK(hash(4, {{{0, 1, 2}}, {{0, 3, 1}}, {{1, 3, 2}}, {{0, 2, 4}}}) != h); // one index changed
+  MSC_CHECK(hash(5, t) != h);                                                   // another vertex count
+  MSC_CHECK(hash(4, Triangles(t.begin(), t.begin() + 3)) != h);                 // one triangle fewer
+  MSC_CHECK(hash(4, {{{1, 0, 2}}, {{3, 0, 1}}, {{3, 1, 2}}, {{2, 0, 3}}}) != h); // every triangle flipped
+  // 64-bit FNV-1a of (V, T, the canonical indices), each as 8 little-endian bytes: a fixed value
+  std::uint64_t fnv = 14695981039346656037ull;
+  for(int i = 0; i < 16; ++i) fnv = (fnv ^ 0u) * 1099511628211ull;
+  MSC_CHECK(MI::connectivity_hash(0, Triangles()) == fnv);
 }
 
 MSC_TEST_CASE("container/corrupted_header")
@@ -336,7 +367,8 @@ MSC_TEST_CASE("container/impossible_headers")
   refused([](Test_stream& s) { s.header.reference_bits = 3; }, "quantization bits");
   refused([](Test_stream& s) { s.header.side_information_bits = 25; }, "quantization bits");
   refused([](Test_stream& s) { s.header.residual_coder = 1; }, "unknown residual coder id 1");
-  refused([](Test_stream& s) { s.header.flags = 2; }, "unknown flags 2");
+  refused([](Test_stream& s) { s.header.flags = 4; }, "unknown flags 4");
+  refused([](Test_stream& s) { s.header.flags = MI::no_connectivity_stream_flag | 8; }, "unknown flags 10");
   refused([](Test_stream& s) { s.header.flags = MI::lossless_stream_flag; }, "disagree");
   refused([](Test_stream& s) { s.header.sections[1].id = MI::reference_mesh_section; }, "appears twice");
   // reference mesh, key vector and weights must be covered by their CRC entirely

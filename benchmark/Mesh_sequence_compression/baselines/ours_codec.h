@@ -4,7 +4,9 @@
 // The package's own codec (Mesh_sequence_encoder / Mesh_sequence_decoder) as a benchmark
 // method, swept over target rates. The segmentation does not depend on the rate: it runs once
 // per sequence (timed) and is given to every encode as the vertex_cluster_map; its time is
-// added to every point's encode time, as a real encode would run it.
+// added to every point's encode time, as a real encode would run it. `ours_no_connectivity` is
+// the same codec with omit_connectivity (a receiver that has the mesh: the stream leaves the
+// connectivity and vertex order out; its decoder is given the sequence's triangles).
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_BENCHMARK_BASELINES_OURS_CODEC_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_BENCHMARK_BASELINES_OURS_CODEC_H
@@ -31,12 +33,16 @@ class Ours_method : public Rd_method
 {
 public:
   explicit Ours_method(std::vector<double> targets = {0.25, 0.35, 0.5, 0.75, 1, 1.5, 2, 3, 4, 6, 8, 10, 12, 16},
-                       unsigned clusters = 30)
-    : targets_(std::move(targets)), clusters_(clusters) {}
-  std::string name() const override { return "ours"; }
+                       unsigned clusters = 30, bool omit_connectivity = false)
+    : targets_(std::move(targets)), clusters_(clusters), omit_connectivity_(omit_connectivity) {}
+  const std::vector<double>& targets() const { return targets_; }
+  std::string name() const override { return omit_connectivity_ ? "ours_no_connectivity" : "ours"; }
   std::string rate_note() const override
   {
-    return "the whole Mesh_sequence_encoder stream (header, reference mesh, key vector, transforms, weights, residuals)";
+    return omit_connectivity_ ? "the whole Mesh_sequence_encoder stream with omit_connectivity (header, frame 0 and the "
+                                "connectivity hash, key vector, transforms, weights, residuals; no connectivity)"
+                              : "the whole Mesh_sequence_encoder stream (header, reference mesh, key vector, transforms, "
+                                "weights, residuals)";
   }
   bool available(std::string& why) const override
   {
@@ -75,14 +81,15 @@ public:
     for(std::size_t i = 0; i < targets.size(); ++i) {
       const double target = targets[i];
       Coded_point p;
-      p.parameters = "target_bpvf=" + std::to_string(target) + ";clusters=" + std::to_string(clusters_);
+      p.parameters = "target_bpvf=" + std::to_string(target) + ";clusters=" + std::to_string(clusters_)
+                     + (omit_connectivity_ ? ";omit_connectivity" : "");
       p.target_bpvf = target;
       std::ostringstream os;
       CGAL::Mesh_sequence_encoder<Mesh>::Statistics stats;
       Stopwatch te;
       try {
         CGAL::Mesh_sequence_encoder<Mesh> encoder(
-          sm, MSC::parameters::target_bpvf(target).vertex_cluster_map(cluster_map));
+          sm, MSC::parameters::target_bpvf(target).vertex_cluster_map(cluster_map).omit_connectivity(omit_connectivity_));
         stats = encoder.encode(seq, os);
       } catch(const MSC::Invalid_input_error& e) {
         std::cerr << "ours: target " << target << " bpvf skipped: " << e.what() << std::endl;
@@ -97,6 +104,7 @@ public:
       const std::string bytes = os.str();
       Stopwatch td;
       CGAL::Mesh_sequence_decoder decoder(std::vector<std::uint8_t>(bytes.begin(), bytes.end()));
+      if(omit_connectivity_) decoder.set_reference_connectivity(seq.triangles());
       p.decoded = decoder.decode();
       p.decode_seconds = td.seconds();
       p.bytes = bytes.size();
@@ -112,6 +120,7 @@ public:
 private:
   std::vector<double> targets_;
   unsigned clusters_;
+  bool omit_connectivity_;
 };
 
 } // namespace msc_baselines

@@ -1,9 +1,12 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// mesh_sequence_codec decode IN -o OUT.pc2 [--mesh-out REF.obj] [--frames I:J | --first N --last M] [--json]
+// mesh_sequence_codec decode IN -o OUT.pc2 [--mesh-out REF.obj] [--frames I:J | --first N --last M]
+//                            [--reference-mesh MESH] [--json]
 // Decompresses a stream into a PC2 cache (and the reference mesh); --frames I:J decodes frames
-// I to J inclusive only (random access: the residuals of the other frames are not decoded).
+// I to J inclusive only (random access: the residuals of the other frames are not decoded). A
+// stream of encode --no-connectivity needs the receiver's mesh, --reference-mesh (OBJ/OFF/PLY,
+// the mesh given to encode --mesh: its connectivity and vertex order are checked by hash).
 
 #ifndef MESH_SEQUENCE_CODEC_DECODE_H
 #define MESH_SEQUENCE_CODEC_DECODE_H
@@ -11,6 +14,9 @@
 #include "common.h"
 
 #include <CGAL/Mesh_sequence_decoder.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <fstream>
 #include <tuple>
@@ -53,7 +59,7 @@ inline std::pair<std::size_t, std::size_t> parse_frame_range(const std::string& 
 inline int run_decode(int argc, char** argv)
 {
   CLI::App app("Decompresses a stream of mesh_sequence_codec encode", "mesh_sequence_codec decode");
-  std::string input, output, mesh_out, frame_range;
+  std::string input, output, mesh_out, frame_range, reference_mesh;
   std::size_t first = 0, last = 0;
   bool as_json = false;
   app.add_option("input", input, "the compressed file")->required();
@@ -63,10 +69,28 @@ inline int run_decode(int argc, char** argv)
     app.add_option("--frames", frame_range, "frames to decode, I:J (I to J inclusive), I (one frame) or I: (I to the end)");
   app.add_option("--first", first, "first frame to decode (default 0)")->excludes(range_option);
   app.add_option("--last", last, "one past the last frame to decode (default: the number of frames)")->excludes(range_option);
+  app.add_option("--reference-mesh", reference_mesh,
+                 "the receiver's mesh (OBJ/OFF/PLY), for a stream of encode --no-connectivity: the mesh given to "
+                 "encode --mesh, same triangles and vertex order (checked)");
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
     const Stopwatch clock;
-    const CGAL::Mesh_sequence_decoder decoder = open_compressed(input);
+    CGAL::Mesh_sequence_decoder decoder = open_compressed(input);
+    if(!decoder.has_connectivity() && reference_mesh.empty())
+      throw MSC::Invalid_input_error(input + ": the stream was encoded with --no-connectivity: give the receiver's mesh "
+                                             "with --reference-mesh FILE");
+    if(decoder.has_connectivity() && !reference_mesh.empty())
+      throw MSC::Invalid_input_error(input + ": the stream carries its connectivity: --reference-mesh is only for "
+                                             "streams of encode --no-connectivity");
+    if(!reference_mesh.empty()) {
+      CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3> sm;
+      MSC::IO::read_reference_mesh(reference_mesh, sm);
+      try {
+        decoder.set_reference_connectivity(sm);
+      } catch(const MSC::Invalid_input_error& e) {
+        throw MSC::Invalid_input_error(reference_mesh + ": " + e.what());
+      }
+    }
     std::size_t end = last == 0 ? decoder.number_of_frames() : last;
     if(!frame_range.empty()) std::tie(first, end) = parse_frame_range(frame_range, decoder.number_of_frames());
     MSC::Mesh_sequence seq;
@@ -89,6 +113,7 @@ inline int run_decode(int argc, char** argv)
     out["first_frame"] = first;
     out["last_frame"] = end - 1;
     out["lossless"] = decoder.lossless();
+    out["connectivity"] = decoder.has_connectivity();
     out["bytes"] = decoder.size_in_bytes();
     out["bpvf"] = decoder.bpvf();
     out["decode_seconds"] = decode_seconds;

@@ -2,8 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // mesh_sequence_codec encode --mesh REF --frames A.pc2 [A2.pc2 ...] -o OUT (--bpvf R | --lossless) [--clusters K]
-//                            [--threads N] [--json]
-// Compresses a sequence at a target rate, or losslessly (float32 coordinates bit for bit).
+//                            [--threads N] [--no-connectivity] [--json]
+// Compresses a sequence at a target rate, or losslessly (float32 coordinates bit for bit);
+// --no-connectivity leaves the connectivity out, for a receiver that has the mesh
+// (decode --reference-mesh).
 
 #ifndef MESH_SEQUENCE_CODEC_ENCODE_H
 #define MESH_SEQUENCE_CODEC_ENCODE_H
@@ -33,7 +35,7 @@ inline int run_encode(int argc, char** argv)
   double rate = 0;
   unsigned clusters = 30, reference_bits = 12, side_bits = 12;
   unsigned threads = MSC::internal::default_number_of_threads();
-  bool as_json = false, lossless = false;
+  bool as_json = false, lossless = false, no_connectivity = false;
   app.add_option("--mesh", mesh, "reference mesh (OBJ/OFF/PLY): connectivity and vertex order")->required();
   app.add_option("--frames", frames, "the frames, frame 0 first: PC2 caches (concatenated) or one mesh file per frame")
     ->required();
@@ -48,6 +50,9 @@ inline int run_encode(int argc, char** argv)
   app.add_option("--side-bits", side_bits, "quantization bits of transforms and weights (default 12)");
   app.add_option("--threads", threads, "number of threads (default: the hardware's; the output does not depend on it)")
     ->check(CLI::Range(1u, std::numeric_limits<unsigned>::max()));
+  app.add_flag("--no-connectivity", no_connectivity,
+               "leave the connectivity and vertex order out of the stream (a hash of them is kept), for a receiver "
+               "that already has the mesh: decode then needs --reference-mesh with that mesh");
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
     if(!lossless && bpvf_option->count() == 0)
@@ -71,6 +76,7 @@ inline int run_encode(int argc, char** argv)
             .reference_quantization_bits(reference_bits)
             .side_information_quantization_bits(side_bits)
             .lossless(lossless)
+            .omit_connectivity(no_connectivity)
             .number_of_threads(threads)
             .progress_callback(progress));
     std::ostringstream os;
@@ -91,6 +97,7 @@ inline int run_encode(int argc, char** argv)
     out["clusters"] = s.number_of_clusters;
     out["bytes"] = s.bytes;
     out["lossless"] = lossless;
+    out["connectivity"] = !no_connectivity;
     out["target_bpvf"] = lossless ? json(nullptr) : json(s.target_bpvf);
     out["bpvf"] = s.bpvf;
     out["bpvf_without_frame0"] = s.bpvf_without_frame0;
@@ -114,7 +121,7 @@ inline int run_encode(int argc, char** argv)
       std::cout << "wrote " << output << ": " << s.bytes << " bytes, " << s.bpvf << " bpvf (";
       if(lossless) std::cout << "lossless";
       else std::cout << "target " << s.target_bpvf;
-      std::cout << "; " << s.bpvf_without_frame0 << " without frame 0)\n"
+      std::cout << "; " << s.bpvf_without_frame0 << " without frame 0" << (no_connectivity ? "; no connectivity" : "") << ")\n"
                 << "KG error " << s.kg_error << " %, RMSE " << s.rmse << ", " << s.number_of_clusters << " clusters\n"
                 << "sections:";
       for(const auto& p : s.section_bytes) std::cout << " " << p.first << " " << p.second;

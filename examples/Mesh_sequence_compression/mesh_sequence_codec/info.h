@@ -10,7 +10,18 @@
 #include "common.h"
 #include "decode.h"
 
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
 namespace mesh_sequence_codec {
+
+inline std::string hex_hash(std::uint64_t h)
+{
+  char text[19];
+  std::snprintf(text, sizeof text, "0x%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
 
 inline int run_info(int argc, char** argv)
 {
@@ -33,6 +44,8 @@ inline int run_info(int argc, char** argv)
     out["side_information_bits"] = d.side_information_quantization_bits();
     out["residual_coder"] = d.residual_coder_name();
     out["lossless"] = d.lossless();
+    out["connectivity"] = d.has_connectivity();
+    if(!d.has_connectivity()) out["connectivity_hash"] = hex_hash(d.connectivity_hash());
     out["target_bpvf"] = d.target_bpvf();
     out["bpvf"] = d.bpvf();
     json sections = json::object();
@@ -50,6 +63,10 @@ inline int run_info(int argc, char** argv)
                 << " (id " << d.residual_coder() << ")";
       if(d.lossless()) std::cout << "; lossless\n";
       else std::cout << "; target " << d.target_bpvf() << " bpvf\n";
+      if(d.has_connectivity()) std::cout << "  connectivity: in the stream\n";
+      else
+        std::cout << "  connectivity: not in the stream (hash " << hex_hash(d.connectivity_hash())
+                  << "): decode needs --reference-mesh\n";
       std::cout << "  sections:\n";
       for(const auto& s : d.sections()) std::cout << "    " << s.name << "\t" << s.bytes << " bytes\n";
       std::cout << std::flush;

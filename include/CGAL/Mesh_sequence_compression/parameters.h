@@ -48,6 +48,7 @@ CGAL_MSC_NAMED_PARAMETER_TAG(concavity_smoothing)
 CGAL_MSC_NAMED_PARAMETER_TAG(max_motion_iterations)
 CGAL_MSC_NAMED_PARAMETER_TAG(number_of_threads)
 CGAL_MSC_NAMED_PARAMETER_TAG(quantization_rounding)
+CGAL_MSC_NAMED_PARAMETER_TAG(omit_connectivity)
 #undef CGAL_MSC_NAMED_PARAMETER_TAG
 
 // Our parameters, one a line: the member and free functions of each (its tag is NAME##_t above).
@@ -70,7 +71,8 @@ CGAL_MSC_NAMED_PARAMETER_TAG(quantization_rounding)
   X(number_of_refinement_steps)              \
   X(concavity_smoothing)                     \
   X(max_motion_iterations)                   \
-  X(quantization_rounding)
+  X(quantization_rounding)                   \
+  X(omit_connectivity)
 
 // The CGAL parameters the package reads, one a line (function name, CGAL tag type), so that
 // our chains continue after them.
@@ -202,6 +204,11 @@ template <typename K> unspecified_type max_motion_iterations(const K& k);
 /// 1/2 rounds to nearest, below it widens the zero bin (a dead zone) (a `double` in (0, 0.5];
 /// default 0.4).
 template <typename K> unspecified_type quantization_rounding(const K& k);
+/// Whether the encoder leaves the connectivity and the vertex order out of the stream, for a
+/// receiver that already holds the mesh (a `bool`; default `false`): the stream keeps frame 0
+/// and a 64-bit hash of the connectivity, and the decoder must be given the mesh
+/// (`Mesh_sequence_decoder::set_reference_connectivity()`).
+template <typename K> unspecified_type omit_connectivity(const K& k);
 /// The CGAL parameter `vertex_point_map`, starting a chain of ours.
 template <typename K> unspecified_type vertex_point_map(const K& k);
 /// The CGAL parameter `vertex_index_map`, starting a chain of ours.

@@ -22,6 +22,7 @@ struct Encoder_settings
   unsigned threads = 1; // from number_of_threads, whose default parameters.h states
   double rounding = 0.4; // the default of quantization_rounding: a small dead zone (see quantize_residual)
   bool lossless = false;  // lossless float32 residual coder, every frame exact; no rate control
+  bool omit_connectivity = false; // the stream keeps frame 0 and a hash of the connectivity, not the connectivity
   std::function<void(const char*, double)> progress;
 
   void report(const char* stage, double fraction) const

@@ -39,6 +39,7 @@ inline Stream_header make_stream_header(const Mesh_sequence& seq, std::size_t K,
   header.side_information_bits = static_cast<std::uint8_t>(settings.side_information_bits);
   header.residual_coder = settings.lossless ? lossless_float_residual_coder : context_rans_residual_coder;
   header.flags = settings.lossless ? std::uint8_t(lossless_stream_flag) : std::uint8_t(0);
+  if(settings.omit_connectivity) header.flags |= std::uint8_t(no_connectivity_stream_flag);
   header.target_bpvf = settings.target_bpvf;
   for(std::uint8_t id : {reference_mesh_section, key_vector_section, transforms_section, weights_section, residuals_section}) {
     Section_entry e;

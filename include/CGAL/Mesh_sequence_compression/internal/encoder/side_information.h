@@ -46,8 +46,12 @@ inline void encode_side_information(const Mesh_sequence& seq, const std::vector<
 {
   const std::size_t V = seq.number_of_vertices(), F = seq.number_of_frames();
   settings.report("reference frame", 0);
-  out.reference =
-    whole_section(encode_reference_frame(V, seq.triangles(), seq.frame(0), settings.reference_bits, out.frame0));
+  if(settings.omit_connectivity)
+    out.reference =
+      whole_section(encode_reference_geometry(V, seq.triangles(), seq.frame(0), settings.reference_bits, out.frame0));
+  else
+    out.reference =
+      whole_section(encode_reference_frame(V, seq.triangles(), seq.frame(0), settings.reference_bits, out.frame0));
   clock.lap("reference_frame");
 
   settings.report("key vector", 0);

@@ -282,6 +282,68 @@ inline Decoded_static_mesh decode_static_mesh(const std::vector<std::uint8_t>& b
   return decode_static_mesh(bytes.data(), bytes.size());
 }
 
+/// The traversal the connectivity coder makes of `triangles` (checked: indices < V, no
+/// repeated vertex): a function of the list alone, so a decoder holding the same list rebuilds it.
+inline static_mesh_coder_impl::Traversal static_mesh_traversal(std::size_t V, const std::vector<Static_mesh_triangle>& triangles)
+{
+  static_mesh_coder_impl::Traversal traversal;
+  static_mesh_coder_impl::Connectivity_encoder(V, triangles).encode(traversal);
+  return traversal;
+}
+
+/// Encodes only the geometry of a mesh whose connectivity the decoder already holds: u8 bits,
+/// the bounding box (6 f64), then the levels coded as encode_static_mesh() codes them, in the
+/// order of the traversal of `triangles` (the decoder must be given the same list).
+/// `dequantized` receives the 3V positions the decoder will return (bit-identical).
+/// \throws Invalid_input_error as encode_static_mesh().
+inline std::vector<std::uint8_t> encode_static_geometry(const double* xyz, std::size_t V,
+                                                        const std::vector<Static_mesh_triangle>& triangles,
+                                                        unsigned bits, std::vector<double>& dequantized)
+{
+  using namespace static_mesh_coder_impl;
+  check_static_mesh_input(V, triangles);
+  const Quantization_grid grid = Quantization_grid::bounding(xyz, V, bits);
+  std::vector<std::int32_t> levels(3 * V);
+  dequantized.resize(3 * V);
+  for(std::size_t i = 0; i < 3 * V; ++i) {
+    const int a = static_cast<int>(i % 3);
+    levels[i] = grid.quantize(xyz[i], a);
+    dequantized[i] = grid.dequantize(levels[i], a);
+  }
+  const Traversal traversal = static_mesh_traversal(V, triangles);
+  std::vector<std::uint8_t> out;
+  Byte_writer w(out);
+  w.write_u8(static_cast<std::uint8_t>(grid.bits));
+  for(int a = 0; a < 3; ++a) w.write_f64(grid.lo[a]);
+  for(int a = 0; a < 3; ++a) w.write_f64(grid.hi[a]);
+  w.write_bytes(encode_geometry(in_traversal_order(levels, traversal.original_vertex), traversal.faces, grid.max_level()));
+  return out;
+}
+
+/// Decodes what encode_static_geometry() wrote for `V` vertices and `triangles` (checked by
+/// the caller: indices < V, no repeated vertex): 3V positions in the original vertex order.
+/// \throws Corrupted_stream_error on any inconsistency of the stream.
+inline std::vector<double> decode_static_geometry(const std::uint8_t* data, std::size_t size, std::size_t V,
+                                                  const std::vector<Static_mesh_triangle>& triangles, unsigned bits)
+{
+  using namespace static_mesh_coder_impl;
+  Byte_reader r(data, size, "static mesh geometry");
+  Quantization_grid grid;
+  grid.bits = r.read_u8();
+  if(grid.bits != bits)
+    r.fail("quantization bits " + std::to_string(grid.bits) + ", the header says " + std::to_string(bits));
+  read_bounding_box(r, grid);
+  const std::size_t n = r.remaining();
+  if(V > 2048 * n + 1024) r.fail("vertex count too large for the geometry stream"); // as read_static_mesh_header
+  const std::uint8_t* payload = r.read_bytes(n);
+  const Traversal traversal = static_mesh_traversal(V, triangles);
+  const std::vector<std::int32_t> q = decode_geometry(payload, n, V, traversal.faces, grid.max_level());
+  std::vector<double> positions(3 * V);
+  for(std::size_t t = 0; t < V; ++t)
+    for(int c = 0; c < 3; ++c) positions[3 * traversal.original_vertex[t] + c] = grid.dequantize(q[3 * t + c], c);
+  return positions;
+}
+
 } // namespace internal
 /// \endcond
 } // namespace Mesh_sequence_compression

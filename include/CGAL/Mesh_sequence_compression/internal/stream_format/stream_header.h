@@ -66,8 +66,11 @@ enum Residual_coder_id : std::uint8_t {
 
 /// Bits of the header's flags.
 enum Stream_flag : std::uint8_t {
-  lossless_stream_flag = 1 ///< every coordinate decodes to the input's float32 value exactly
+  lossless_stream_flag = 1, ///< every coordinate decodes to the input's float32 value exactly
+  no_connectivity_stream_flag = 2 ///< the reference mesh section holds frame 0 and a hash of the connectivity only
 };
+/// The flags this decoder knows.
+constexpr std::uint8_t known_stream_flags = lossless_stream_flag | no_connectivity_stream_flag;
 
 struct Section_entry
 {
@@ -241,7 +244,7 @@ inline Stream_header read_stream_header(const std::uint8_t* data, std::size_t si
     b.fail("quantization bits out of [4, 24]");
   if(h.residual_coder != context_rans_residual_coder && h.residual_coder != lossless_float_residual_coder)
     b.fail("unknown residual coder id " + std::to_string(h.residual_coder) + " (a newer encoder?)");
-  if((h.flags & ~std::uint8_t(lossless_stream_flag)) != 0)
+  if((h.flags & ~known_stream_flags) != 0)
     b.fail("unknown flags " + std::to_string(h.flags) + " (a newer encoder?)");
   if(((h.flags & lossless_stream_flag) != 0) != (h.residual_coder == lossless_float_residual_coder))
     b.fail("the lossless flag and the residual coder disagree");
