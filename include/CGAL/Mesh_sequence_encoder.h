@@ -68,7 +68,8 @@ std::vector<std::uint32_t> segment_for_encoding(const std::shared_ptr<const Inde
 /// transforms and per-vertex weights over the vertex's own and adjacent clusters (quantized
 /// with `side_information_quantization_bits`), and the quantized prediction errors of frames
 /// 1 to `F-1`, whose quantizer steps the rate control chooses so that the *real* stream size
-/// meets `target_bpvf` (see the user manual, \ref PkgMeshSequenceCompressionCodec).
+/// meets `target_bpvf` (see the user manual, \ref PkgMeshSequenceCompressionCodec). With
+/// `omit_connectivity`, the connectivity is left out for a receiver that holds the mesh.
 ///
 /// Vertex `i` is the vertex of index `i` in the vertex index map of the reference mesh, and
 /// stays vertex `i` after decoding. Encoding is deterministic: the same input and parameters
@@ -118,6 +119,15 @@ public:
   ///     \cgalParamType{`bool`}
   ///     \cgalParamDefault{`true`}
   ///     \cgalParamExtra{ignored when `lossless` is `true`}
+  ///   \cgalParamNBegin{omit_connectivity}
+  ///     \cgalParamDescription{if `true`, the stream leaves out the connectivity and the vertex order, for a receiver
+  ///                           that already holds the mesh (point caches applied to a mesh it has): the reference mesh
+  ///                           section then holds a 64-bit hash of the connectivity (vertex count and triangles, whatever
+  ///                           their order and first vertex) and frame 0, coded along the traversal of the triangles; the
+  ///                           decoder must be given the mesh with `Mesh_sequence_decoder::set_reference_connectivity()`,
+  ///                           which refuses one of another connectivity. `target_bpvf` counts the smaller stream}
+  ///     \cgalParamType{`bool`}
+  ///     \cgalParamDefault{`false`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{number_of_clusters}
   ///     \cgalParamDescription{the number of clusters \f$K\f$ of the segmentation. When it is not given and
@@ -237,6 +247,8 @@ public:
     settings_.lossless = bool(choose_parameter(get_parameter(np, MSC::internal_np::lossless), settings_.lossless));
     settings_.trajectory_basis =
       bool(choose_parameter(get_parameter(np, MSC::internal_np::trajectory_basis), settings_.trajectory_basis));
+    settings_.omit_connectivity =
+      bool(choose_parameter(get_parameter(np, MSC::internal_np::omit_connectivity), settings_.omit_connectivity));
     settings_.progress = choose_parameter(get_parameter(np, MSC::internal_np::progress_callback),
                                           std::function<void(const char*, double)>());
     settings_.threads = MSC::internal::number_of_threads(np);
@@ -290,6 +302,8 @@ public:
   double target_bpvf() const { return settings_.target_bpvf; }
   /// returns `true` if the encoder works losslessly (named parameter `lossless`).
   bool lossless() const { return settings_.lossless; }
+  /// returns `true` if the stream leaves out the connectivity (named parameter `omit_connectivity`).
+  bool omit_connectivity() const { return settings_.omit_connectivity; }
 
   /// encodes the animation `frames` (every frame, frame 0 first; vertex `i` in the vertex order
   /// of the reference mesh) and writes the stream to `os`.

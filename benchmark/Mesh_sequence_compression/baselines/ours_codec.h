@@ -4,7 +4,9 @@
 // The package's own codec (Mesh_sequence_encoder / Mesh_sequence_decoder) as a benchmark
 // method, swept over target rates. The segmentation does not depend on the rate: it runs once
 // per sequence (timed) and is given to every encode as the vertex_cluster_map; its time is
-// added to every point's encode time, as a real encode would run it.
+// added to every point's encode time, as a real encode would run it. `ours_no_connectivity` is
+// the same codec with omit_connectivity (a receiver that has the mesh: the stream leaves the
+// connectivity and vertex order out; its decoder is given the sequence's triangles).
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_BENCHMARK_BASELINES_OURS_CODEC_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_BENCHMARK_BASELINES_OURS_CODEC_H
@@ -30,18 +32,30 @@ namespace msc_baselines {
 class Ours_method : public Rd_method
 {
 public:
-  /// `paper_scheme`: the codec with `trajectory_basis(false)`, the scheme of the paper (method `ours_paper`).
-  explicit Ours_method(bool paper_scheme = false,
-                       std::vector<double> targets = {0.25, 0.35, 0.5, 0.75, 1, 1.5, 2, 3, 4, 6, 8, 10, 12, 16},
-                       unsigned clusters = 30)
-    : targets_(std::move(targets)), clusters_(clusters), paper_scheme_(paper_scheme) {}
-  std::string name() const override { return paper_scheme_ ? "ours_paper" : "ours"; }
+  /// The variants: the default codec (`ours`), the same for a receiver that has the mesh
+  /// (`ours_no_connectivity`: omit_connectivity), and the paper's scheme (`ours_paper`:
+  /// trajectory_basis(false), K = 30).
+  enum Variant { default_codec, no_connectivity, paper_scheme };
+  explicit Ours_method(Variant variant = default_codec,
+                       std::vector<double> targets = {0.25, 0.35, 0.5, 0.75, 1, 1.5, 2, 3, 4, 6, 8, 10, 12, 16})
+    : targets_(std::move(targets)), variant_(variant) {}
+  std::string name() const override
+  {
+    return variant_ == paper_scheme ? "ours_paper" : variant_ == no_connectivity ? "ours_no_connectivity" : "ours";
+  }
   std::string rate_note() const override
   {
-    return paper_scheme_ ? "the whole Mesh_sequence_encoder stream of the paper's scheme (trajectory_basis(false)): header, "
-                           "reference mesh, key vector, transforms, weights, residuals"
-                         : "the whole Mesh_sequence_encoder stream (header, reference mesh, key vector, transforms, "
-                           "weights, residual basis, residuals)";
+    switch(variant_) {
+    case paper_scheme:
+      return "the whole Mesh_sequence_encoder stream of the paper's scheme (trajectory_basis(false), K = 30): header, "
+             "reference mesh, key vector, transforms, weights, residuals";
+    case no_connectivity:
+      return "the whole Mesh_sequence_encoder stream with omit_connectivity (header, frame 0 and the connectivity hash, "
+             "key vector, transforms, weights, residuals, residual basis; no connectivity)";
+    default:
+      return "the whole Mesh_sequence_encoder stream (header, reference mesh, key vector, transforms, weights, residuals, "
+             "residual basis)";
+    }
   }
   bool available(std::string& why) const override
   {
@@ -65,10 +79,12 @@ public:
       if(sm.add_face(vs[t[0]], vs[t[1]], vs[t[2]]) == Mesh::null_face())
         throw MSC::Invalid_input_error("ours: the reference mesh is not a manifold Surface_mesh");
     Stopwatch ts;
-    // the encoder's own segmentation (motion-aware), run once for the whole sweep
-    const CGAL::Reeb_graph_segmentation<Mesh> segmentation(
-      sm, MSC::parameters::number_of_clusters(unsigned(clusters_)).animation_frames(&seq));
-    const std::vector<std::size_t>& clusters = segmentation.cluster_of_vertex();
+    // the paper's scheme: the encoder's own segmentation (motion-aware, K = 30), run once for the
+    // whole sweep; the default codec runs its own in every encode (it chooses K = 30 or 1)
+    std::vector<std::size_t> clusters(seq.number_of_vertices(), 0);
+    if(variant_ == paper_scheme)
+      clusters = CGAL::Reeb_graph_segmentation<Mesh>(sm, MSC::parameters::number_of_clusters(30u).animation_frames(&seq))
+                   .cluster_of_vertex();
     const double segmentation_seconds = ts.seconds();
     const auto cluster_map = boost::make_function_property_map<Mesh::Vertex_index>(
       [&clusters](Mesh::Vertex_index v) { return clusters[std::size_t(v)]; });
@@ -80,15 +96,22 @@ public:
     for(std::size_t i = 0; i < targets.size(); ++i) {
       const double target = targets[i];
       Coded_point p;
-      p.parameters = "target_bpvf=" + std::to_string(target) + ";clusters=" + std::to_string(clusters_);
+      p.parameters = "target_bpvf=" + std::to_string(target) + (variant_ == paper_scheme ? ";clusters=30" : "")
+                     + (variant_ == no_connectivity ? ";omit_connectivity" : "");
       p.target_bpvf = target;
       std::ostringstream os;
       CGAL::Mesh_sequence_encoder<Mesh>::Statistics stats;
       Stopwatch te;
       try {
-        CGAL::Mesh_sequence_encoder<Mesh> encoder(
-          sm, MSC::parameters::target_bpvf(target).vertex_cluster_map(cluster_map).trajectory_basis(!paper_scheme_));
-        stats = encoder.encode(seq, os);
+        if(variant_ == paper_scheme) { // K = 30, the segmentation run once above
+          CGAL::Mesh_sequence_encoder<Mesh> encoder(
+            sm, MSC::parameters::target_bpvf(target).vertex_cluster_map(cluster_map).trajectory_basis(false));
+          stats = encoder.encode(seq, os);
+        } else { // the default encoder: its own segmentation and its choice of one cluster or 30
+          CGAL::Mesh_sequence_encoder<Mesh> encoder(
+            sm, MSC::parameters::target_bpvf(target).omit_connectivity(variant_ == no_connectivity));
+          stats = encoder.encode(seq, os);
+        }
       } catch(const MSC::Invalid_input_error& e) {
         std::cerr << "ours: target " << target << " bpvf skipped: " << e.what() << std::endl;
         below_minimum = true;
@@ -98,16 +121,18 @@ public:
         minimum = stats.minimum_bpvf;
         if(below_minimum) targets.push_back(1.03 * minimum);
       }
-      p.encode_seconds = segmentation_seconds + te.seconds();
+      p.encode_seconds = (variant_ == paper_scheme ? segmentation_seconds : 0.0) + te.seconds();
       const std::string bytes = os.str();
       Stopwatch td;
       CGAL::Mesh_sequence_decoder decoder(std::vector<std::uint8_t>(bytes.begin(), bytes.end()));
+      if(variant_ == no_connectivity) decoder.set_reference_connectivity(seq.triangles());
       p.decoded = decoder.decode();
       p.decode_seconds = td.seconds();
       p.bytes = bytes.size();
       for(const auto& s : stats.section_bytes)
         if(s.first == "header" || s.first == "reference_mesh") p.frame0_bytes += s.second;
       p.notes = "minimum_bpvf=" + std::to_string(stats.minimum_bpvf)
+                + ";clusters=" + std::to_string(stats.number_of_clusters)
                 + ";basis_components=" + std::to_string(stats.trajectory_basis_components);
       emit(p);
     }
@@ -117,8 +142,7 @@ public:
   }
 private:
   std::vector<double> targets_;
-  unsigned clusters_;
-  bool paper_scheme_;
+  Variant variant_;
 };
 
 } // namespace msc_baselines
