@@ -26,6 +26,7 @@
 // the connectivity and the vertex order; none keeps the triangle order unless said):
 //   ours               the whole stream; frame 0 = header + reference_mesh section
 //   ours_paper         the paper's scheme (trajectory_basis(false), K = 30): the whole stream
+//   ours_basis_k30     the trajectory basis with K = 30, no one-cluster trial (ablation): the whole stream
 //   ours_no_connectivity  the same codec with omit_connectivity: no connectivity, no vertex order
 //                      (for a receiver that has the mesh; the one method that does not pay them);
 //                      frame 0 = header + reference_mesh section (frame 0 and a connectivity hash)
@@ -173,7 +174,7 @@ std::vector<Rd_sample> samples(const std::vector<Row>& rows, const std::string& 
 void usage()
 {
   std::cerr << "usage: rd_benchmark --data DIR [--sequence NAME ...] [--method NAME ...] --csv OUT.csv [--all-points]\n"
-               "methods: ours ours_no_connectivity ours_paper grid_temporal dynapack_elp dynapack_replica dynapack_adaptive coddyac\n"
+               "methods: ours ours_no_connectivity ours_paper ours_basis_k30 grid_temporal dynapack_elp dynapack_replica dynapack_adaptive coddyac\n"
                "         pca_alexa_mueller pca_coddyac draco_per_frame meshopt_delta meshopt_zstd\n";
 }
 
@@ -206,6 +207,7 @@ int main(int argc, char** argv)
   methods.emplace_back(new Ours_method(Ours_method::default_codec));
   methods.emplace_back(new Ours_method(Ours_method::no_connectivity));
   methods.emplace_back(new Ours_method(Ours_method::paper_scheme));
+  methods.emplace_back(new Ours_method(Ours_method::basis_k30));
   methods.emplace_back(new Grid_temporal_method());
   methods.emplace_back(new Dynapack_method(Dynapack_predictor::elp));
   methods.emplace_back(new Dynapack_method(Dynapack_predictor::replica));

@@ -144,8 +144,18 @@ def read_scaling(results):
 # columns: connectivity, vertex order, triangle order, frame 0, side information, description
 METHOD_NOTES = {
     "ours": ("static coder", "kept", "not kept", "static coder (reference mesh)",
-             "key vector, transforms, weights, rate-control parameters",
-             "this package's codec, `Mesh_sequence_encoder` with default settings, K = 30"),
+             "key vector, transforms, weights, residual basis, rate-control parameters",
+             "this package's codec, `Mesh_sequence_encoder` with default settings (trajectory basis; K = 30 or 1, "
+             "as the encoder chooses)"),
+    "ours_no_connectivity": ("none (a 64-bit hash)", "none (the receiver's)", "not kept", "reference mesh section",
+                             "key vector, transforms, weights, residual basis, rate-control parameters",
+                             "the same with `omit_connectivity(true)`: for a receiver that has the mesh"),
+    "ours_paper": ("static coder", "kept", "not kept", "static coder (reference mesh)",
+                   "key vector, transforms, weights, rate-control parameters",
+                   "the paper's scheme, `trajectory_basis(false)`, K = 30"),
+    "ours_basis_k30": ("static coder", "kept", "not kept", "static coder (reference mesh)",
+                       "key vector, transforms, weights, residual basis, rate-control parameters",
+                       "ablation: the trajectory basis with K = 30, no one-cluster trial"),
     "grid_temporal": ("static coder", "kept", "not kept", "in its stream (parallelogram)", "header",
                       "global grid, second-order temporal prediction, range-coded residuals (the floor)"),
     "pca_alexa_mueller": ("static coder", "kept", "not kept", "in the basis and coefficients",
@@ -182,7 +192,8 @@ def method_note(m, i):
 
 
 def peers_of(methods):
-    return [m for m in methods if m != "ours"]
+    """the other codecs (our own variants are not peers)"""
+    return [m for m in methods if not m.startswith("ours")]
 
 
 def summary_value(summary, seq, method, key):
@@ -294,6 +305,24 @@ def page(args, rd_rows, methods, bd, seg, rmse, v_rows, f_rows, published):
         w("")
 
     # what the rates include
+    ablation = [("the paper's scheme (`ours_paper`: frame by frame, K = 30)", "ours_paper"),
+                ("+ residual trajectory basis (`ours_basis_k30`)", "ours_basis_k30"),
+                ("+ one cluster tried, the better kept: the default (`ours`)", "ours"),
+                ("+ receiver has the mesh (`ours_no_connectivity`)", "ours_no_connectivity")]
+    present = [(t, m) for t, m in ablation if m in methods]
+    if len(present) > 1:
+        w("\\section msc_results_ablation Ablation: each mechanism added in turn")
+        w("")
+        w("Rate in bpvf (every bit counted) needed for a KG error of 0.5 % / 0.2 %, interpolated on each")
+        w("variant's curve; n/a where a curve does not reach it.")
+        w("")
+        w("| variant | " + " | ".join(seqs) + " |")
+        w("|---|" + "---|" * len(seqs))
+        for t, m in present:
+            w("| %s | %s |" % (t, " | ".join("%s / %s" % (fmt(summary_value(summary, s, m, "rate_at_kg_0.5")),
+                                                         fmt(summary_value(summary, s, m, "rate_at_kg_0.2")))
+                                             for s in seqs)))
+        w("")
     w("\\section msc_results_accounting What every rate includes")
     w("")
     w("Every rate is the size of what the method wrote (its decoder decodes those bytes; no entropy")

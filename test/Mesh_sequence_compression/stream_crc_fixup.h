@@ -54,6 +54,7 @@ inline void fix_chunk_crcs(std::vector<std::uint8_t>& b, std::uint8_t id, std::s
   Stream_cursor c{b, begin, end};
   if(id == 3) { c.skip(8 + 1); c.varint(); }                    // transforms: scale, order, G
   else if(id == 5) { c.skip(24); c.skip(c.varint()); c.varint(); } // residuals: steps, tables, G
+  else if(id == 6) { c.varint(); }                               // residual basis: frames per group
   else return;
   const std::uint64_t n = c.varint();
   if(!c.ok || n > (end - c.pos) / 5) return;

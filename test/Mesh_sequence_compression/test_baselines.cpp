@@ -426,8 +426,8 @@ MSC_TEST_CASE("baselines/accounting: a method's reported bytes are the bytes it 
               decode_grid_temporal(g.bytes.data(), g.bytes.size(), seq.triangles(), pred).coordinates());
   }
 #ifdef MSC_BENCHMARK_HAVE_OURS
-  // ours: the whole stream, which decodes to the point's sequence
-  Ours_method ours({12.0}, 4);
+  // ours: the whole stream of the default encoder, which decodes to the point's sequence
+  Ours_method ours(Ours_method::default_codec, {12.0});
   points.clear();
   ours.sweep(seq, [&](Coded_point& p) { points.push_back(std::move(p)); });
   MSC_REQUIRE(points.size() == 1);
@@ -437,11 +437,7 @@ MSC_TEST_CASE("baselines/accounting: a method's reported bytes are the bytes it 
   for(std::size_t v = 0; v < seq.number_of_vertices(); ++v)
     vs.push_back(sm.add_vertex(seq.point<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>(0, v)));
   for(const auto& t : seq.triangles()) sm.add_face(vs[t[0]], vs[t[1]], vs[t[2]]);
-  const CGAL::Reeb_graph_segmentation<Mesh> segmentation(sm, MSC::parameters::number_of_clusters(4u).animation_frames(&seq));
-  const std::vector<std::size_t>& clusters = segmentation.cluster_of_vertex();
-  const auto cluster_map = boost::make_function_property_map<Mesh::Vertex_index>(
-    [&clusters](Mesh::Vertex_index v) { return clusters[std::size_t(v)]; });
-  CGAL::Mesh_sequence_encoder<Mesh> encoder(sm, MSC::parameters::target_bpvf(12.0).vertex_cluster_map(cluster_map));
+  CGAL::Mesh_sequence_encoder<Mesh> encoder(sm, MSC::parameters::target_bpvf(12.0));
   std::ostringstream os;
   encoder.encode(seq, os);
   MSC_CHECK(points[0].bytes == os.str().size());

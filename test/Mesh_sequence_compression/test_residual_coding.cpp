@@ -579,12 +579,15 @@ MSC_TEST_CASE("trajectory_basis/quantized_basis_within_its_step_and_the_sending_
   const double rms2 = std::sqrt(c.energy(1) / double(V));
   MSC_CHECK(MI::quantize_trajectory_basis(c, 1.5 * rms2, 0.5).components == 1);
   MSC_CHECK(MI::quantize_trajectory_basis(c, std::numeric_limits<double>::infinity(), 0.5).components == 0);
-  // Nor one whose coefficients carry fewer bits than its entries cost, coded: 3n = 24 entries
-  // of 11 bits or more against the coefficients of 4 vertices (4 log2(RMS / step), 44 bits).
+  // Nor one worth less than it costs: on 4 vertices with the step just below the RMS, its
+  // energy is worth 4 x 1.02 x 12 / (2 ln 2) = 35 bits, its coefficients cost 8 bits and its
+  // 24 coded entries (1 bit of precision) more than the rest. A finer step makes it pay.
   const Grid_mesh small = grid_mesh(2, 2);
   const Rank_two_field fs = rank_two_field(small.V(), n);
   const MI::Trajectory_components cs = MI::trajectory_components(fs.values.data(), small.V(), 0, n);
-  MSC_CHECK(MI::quantize_trajectory_basis(cs, 1e-3, 0.5).components == 0);
+  const double rms0 = std::sqrt(cs.energy(0) / double(small.V()));
+  MSC_CHECK(MI::quantize_trajectory_basis(cs, rms0 / 1.01, 0.5).components == 0);
+  MSC_CHECK(MI::quantize_trajectory_basis(cs, rms0 / 100, 0.5).components >= 1);
 }
 
 MSC_TEST_CASE("trajectory_basis/group_round_trip_and_damage")

@@ -33,15 +33,19 @@ class Ours_method : public Rd_method
 {
 public:
   /// The variants: the default codec (`ours`), the same for a receiver that has the mesh
-  /// (`ours_no_connectivity`: omit_connectivity), and the paper's scheme (`ours_paper`:
-  /// trajectory_basis(false), K = 30).
-  enum Variant { default_codec, no_connectivity, paper_scheme };
+  /// (`ours_no_connectivity`: omit_connectivity), the paper's scheme (`ours_paper`:
+  /// trajectory_basis(false), K = 30), and for the ablation the trajectory basis with the
+  /// paper's K = 30 and no one-cluster trial (`ours_basis_k30`).
+  enum Variant { default_codec, no_connectivity, paper_scheme, basis_k30 };
   explicit Ours_method(Variant variant = default_codec,
                        std::vector<double> targets = {0.25, 0.35, 0.5, 0.75, 1, 1.5, 2, 3, 4, 6, 8, 10, 12, 16})
     : targets_(std::move(targets)), variant_(variant) {}
   std::string name() const override
   {
-    return variant_ == paper_scheme ? "ours_paper" : variant_ == no_connectivity ? "ours_no_connectivity" : "ours";
+    return variant_ == paper_scheme      ? "ours_paper"
+           : variant_ == basis_k30       ? "ours_basis_k30"
+           : variant_ == no_connectivity ? "ours_no_connectivity"
+                                         : "ours";
   }
   std::string rate_note() const override
   {
@@ -49,6 +53,8 @@ public:
     case paper_scheme:
       return "the whole Mesh_sequence_encoder stream of the paper's scheme (trajectory_basis(false), K = 30): header, "
              "reference mesh, key vector, transforms, weights, residuals";
+    case basis_k30:
+      return "the whole Mesh_sequence_encoder stream with the trajectory basis and K = 30 (no one-cluster trial)";
     case no_connectivity:
       return "the whole Mesh_sequence_encoder stream with omit_connectivity (header, frame 0 and the connectivity hash, "
              "key vector, transforms, weights, residuals, residual basis; no connectivity)";
@@ -82,7 +88,8 @@ public:
     // the paper's scheme: the encoder's own segmentation (motion-aware, K = 30), run once for the
     // whole sweep; the default codec runs its own in every encode (it chooses K = 30 or 1)
     std::vector<std::size_t> clusters(seq.number_of_vertices(), 0);
-    if(variant_ == paper_scheme)
+    const bool fixed_clusters = variant_ == paper_scheme || variant_ == basis_k30;
+    if(fixed_clusters)
       clusters = CGAL::Reeb_graph_segmentation<Mesh>(sm, MSC::parameters::number_of_clusters(30u).animation_frames(&seq))
                    .cluster_of_vertex();
     const double segmentation_seconds = ts.seconds();
@@ -96,16 +103,16 @@ public:
     for(std::size_t i = 0; i < targets.size(); ++i) {
       const double target = targets[i];
       Coded_point p;
-      p.parameters = "target_bpvf=" + std::to_string(target) + (variant_ == paper_scheme ? ";clusters=30" : "")
+      p.parameters = "target_bpvf=" + std::to_string(target) + (fixed_clusters ? ";clusters=30" : "")
                      + (variant_ == no_connectivity ? ";omit_connectivity" : "");
       p.target_bpvf = target;
       std::ostringstream os;
       CGAL::Mesh_sequence_encoder<Mesh>::Statistics stats;
       Stopwatch te;
       try {
-        if(variant_ == paper_scheme) { // K = 30, the segmentation run once above
+        if(fixed_clusters) { // K = 30, the segmentation run once above
           CGAL::Mesh_sequence_encoder<Mesh> encoder(
-            sm, MSC::parameters::target_bpvf(target).vertex_cluster_map(cluster_map).trajectory_basis(false));
+            sm, MSC::parameters::target_bpvf(target).vertex_cluster_map(cluster_map).trajectory_basis(variant_ == basis_k30));
           stats = encoder.encode(seq, os);
         } else { // the default encoder: its own segmentation and its choice of one cluster or 30
           CGAL::Mesh_sequence_encoder<Mesh> encoder(
@@ -121,7 +128,7 @@ public:
         minimum = stats.minimum_bpvf;
         if(below_minimum) targets.push_back(1.03 * minimum);
       }
-      p.encode_seconds = (variant_ == paper_scheme ? segmentation_seconds : 0.0) + te.seconds();
+      p.encode_seconds = (fixed_clusters ? segmentation_seconds : 0.0) + te.seconds();
       const std::string bytes = os.str();
       Stopwatch td;
       CGAL::Mesh_sequence_decoder decoder(std::vector<std::uint8_t>(bytes.begin(), bytes.end()));

@@ -185,7 +185,8 @@ inline Quantized_residuals encode_residuals_at_rate(const Prediction_errors& err
     const double x_min = std::log2(min_step / min_base);
     const double x_max = std::log2(zero_step / min_base);
     int evaluations = 0;
-    const double x = find_scale(evaluate, aim, lo_ok, hi_ok, (std::min)(0.0, x_min), (std::max)(0.0, x_max), 40, evaluations);
+    const double x = find_scale(evaluate, aim, lo_ok, hi_ok, (std::min)(0.0, x_min), (std::max)(0.0, x_max), 40, evaluations,
+                                !components.empty());
     if(!(x == last_x)) evaluate(x);
   }
   return out;

@@ -126,10 +126,13 @@ inline std::array<double, 3> lagrangian_steps(const double* residuals, std::size
 /// Stage 2: finds x = log2(scale) in [x_min, x_max] such that `size(x)` (total bits,
 /// decreasing in x up to small jumps) lies in [lo_ok, hi_ok], aiming at `aim`. Returns the
 /// x found, or the best one known (the largest size not above hi_ok) if the window cannot be
-/// hit. `size` is called at most `max_evaluations` times.
+/// hit. `size` is called at most `max_evaluations` times. With `extrapolate`, the bracket grows
+/// by the secant of log(size) through the last two points (1 to 8 units a step) rather than by
+/// one unit: for a first guess far off (the trajectory basis makes the Lagrangian allocation of
+/// stage 1, computed without it, several octaves too coarse).
 template <typename Size>
 double find_scale(Size size, double aim, double lo_ok, double hi_ok, double x_min, double x_max, int max_evaluations,
-                  int& evaluations)
+                  int& evaluations, bool extrapolate = false)
 {
   evaluations = 0;
   double best_x = x_max, best_bits = -1; // best under hi_ok
@@ -140,6 +143,14 @@ double find_scale(Size size, double aim, double lo_ok, double hi_ok, double x_mi
     return b;
   };
   auto inside = [&](double b) { return b >= lo_ok && b <= hi_ok; };
+  // the next step of the bracket from (x, b), the previous point (xp, bp), in direction `sign`
+  auto stride = [&](double x, double b, double xp, double bp, double sign) {
+    if(!extrapolate || !(x != xp) || !(b > 0) || !(bp > 0)) return 1.0;
+    const double slope = (std::log(b) - std::log(bp)) / (x - xp);
+    const double dx = (std::log(aim) - std::log(b)) / slope;
+    if(!std::isfinite(dx) || dx * sign <= 0) return 1.0;
+    return (std::min)(8.0, (std::max)(1.0, 1.1 * std::abs(dx)));
+  };
   double x0 = (std::min)(x_max, (std::max)(x_min, 0.0));
   double b0 = eval(x0);
   if(inside(b0)) return x0;
@@ -147,22 +158,26 @@ double find_scale(Size size, double aim, double lo_ok, double hi_ok, double x_mi
   double xa, ba, xb, bb;
   if(b0 > hi_ok) {
     xa = x0; ba = b0;
-    double x = x0, b = b0;
+    double x = x0, b = b0, xp = x0, bp = b0;
     while(b > hi_ok) {
       if(x >= x_max || evaluations >= max_evaluations) return best_x;
+      const double step = stride(x, b, xp, bp, 1.0);
+      xp = x; bp = b;
       xa = x; ba = b;
-      x = (std::min)(x_max, x + 1.0);
+      x = (std::min)(x_max, x + step);
       b = eval(x);
       if(inside(b)) return x;
     }
     xb = x; bb = b;
   } else {
     xb = x0; bb = b0;
-    double x = x0, b = b0;
+    double x = x0, b = b0, xp = x0, bp = b0;
     while(b < lo_ok) {
       if(x <= x_min || evaluations >= max_evaluations) return best_x;
+      const double step = stride(x, b, xp, bp, -1.0);
+      xp = x; bp = b;
       xb = x; bb = b;
-      x = (std::max)(x_min, x - 1.0);
+      x = (std::max)(x_min, x - step);
       b = eval(x);
       if(inside(b)) return x;
     }
