@@ -63,9 +63,9 @@ fi
 echo "== segmentation (Table 1)"
 "$bin/benchmark_segmentation" --data "$data" | tee "$results/segmentation.log"
 
-echo "== per-frame RMSE (Fig. 4: Cow at 7 bpvf, Dance at 5 bpvf, K = 30)"
-{ "$bin/benchmark_codec" --data "$data" --sequences cow --rates 7 --clusters 30 --rmse
-  "$bin/benchmark_codec" --data "$data" --sequences dance --rates 5 --clusters 30 --rmse; } | tee "$results/rmse.log"
+echo "== per-frame RMSE (Fig. 4: Cow at 7 bpvf, Dance at 5 bpvf, K = 30, the paper's scheme)"
+{ "$bin/benchmark_codec" --data "$data" --sequences cow --rates 7 --clusters 30 --rmse --paper-scheme-only
+  "$bin/benchmark_codec" --data "$data" --sequences dance --rates 5 --clusters 30 --rmse --paper-scheme-only; } | tee "$results/rmse.log"
 
 echo "== scaling in V and F"
 scaling="$results/scaling.csv"

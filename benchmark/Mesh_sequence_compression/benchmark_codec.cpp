@@ -4,7 +4,7 @@
 // Rate-distortion, speed and rate-control figures of Mesh_sequence_encoder / _decoder.
 //
 //   benchmark_codec [--data DIR] [--sequences cow,dance,...] [--rates 4,6,8] [--clusters K]
-//                   [--rmse] [--sample] [--paper-scheme]
+//                   [--rmse] [--sample] [--paper-scheme | --paper-scheme-only]
 //
 // For each sequence (the shared data under DIR, default $MESH_SEQUENCE_DATA_DIR or
 // MSC_DATA_DIR; with --sample the shipped sample too) and each target rate: the achieved
@@ -17,7 +17,7 @@
 // Side information (reference mesh, key vector, weights) is decoded once before timing;
 // transforms and residuals are timed (a fresh decoder each run). With --rmse, the per-frame
 // RMSE too. With --paper-scheme, each rate is coded a second time with trajectory_basis(false)
-// (the paper's scheme), in the same run, and the ratios of the two are printed.
+// (the paper's scheme), in the same run; with --paper-scheme-only, only so (the paper's Fig. 4).
 
 #include "sample_sequence.h"
 
@@ -64,7 +64,7 @@ double seconds_since(std::chrono::steady_clock::time_point t)
 }
 
 void run(const std::string& name, const Surface_mesh& sm, const MSC::Mesh_sequence& seq, const std::vector<double>& rates,
-         unsigned clusters, bool per_frame, bool paper_scheme_too)
+         unsigned clusters, bool per_frame, bool paper_scheme_too, bool paper_scheme_only)
 {
   const std::size_t V = seq.number_of_vertices(), F = seq.number_of_frames();
   std::cout << "== " << name << ": " << V << " vertices, " << F << " frames, K = " << clusters << std::endl;
@@ -72,7 +72,8 @@ void run(const std::string& name, const Surface_mesh& sm, const MSC::Mesh_sequen
   std::vector<std::uint32_t> clusters_of;
   for(std::size_t r = 0; r < rates.size(); ++r)
   for(bool basis : {true, false}) {
-    if(!basis && !paper_scheme_too) continue;
+    if(!basis && !paper_scheme_too && !paper_scheme_only) continue;
+    if(basis && paper_scheme_only) continue;
     std::ostringstream os;
     MSC::Mesh_sequence_encoding_statistics s;
     try {
@@ -116,13 +117,14 @@ void run(const std::string& name, const Surface_mesh& sm, const MSC::Mesh_sequen
     const std::vector<double> rmse = MSC::rmse_per_frame(seq, decoded);
     double rmin = rmse[1], rmax = rmse[1];
     for(std::size_t f = 1; f < F; ++f) { rmin = std::min(rmin, rmse[f]); rmax = std::max(rmax, rmse[f]); }
-    std::cout << std::setprecision(4) << (basis ? "" : "paper scheme, ") << "target " << rates[r] << " bpvf: " << s.bpvf << " bpvf ("
+    std::cout << std::setprecision(4) << "target " << rates[r] << " bpvf: " << s.bpvf << " bpvf ("
               << std::showpos << 100 * (s.bpvf / rates[r] - 1) << std::noshowpos << " %), without frame 0 "
               << s.bpvf_without_frame0 << ", min " << s.minimum_bpvf << ", KG " << kg << " %, RMSE frames 1.. ["
               << rmin << ", " << rmax << "], relative RMSE " << MSC::rmse(seq, decoded) / MSC::bounding_box_diagonal(seq)
               << ", K " << s.number_of_clusters << ", steps " << s.residual_steps[0] << " " << s.residual_steps[1] << " "
               << s.residual_steps[2] << ", " << s.rate_control_iterations << " codings, "
-              << s.trajectory_basis_components << " basis trajectories" << std::endl;
+              << s.trajectory_basis_components << " basis trajectories" << (basis ? "" : " (the paper's scheme)")
+              << std::endl;
     std::cout << "  sections:";
     for(const auto& p : s.section_bytes) std::cout << " " << p.first << " " << p.second;
     std::cout << " (reference " << s.reference_bits_per_vertex << " bits/vertex)" << std::endl;
@@ -161,7 +163,7 @@ int main(int argc, char** argv)
   std::vector<std::string> names = {"cow", "dance", "chicken_crossing", "horse_gallop", "samba"};
   std::vector<double> rates = {4, 6, 8};
   unsigned clusters = 30;
-  bool per_frame = false, with_sample = false, paper_scheme_too = false;
+  bool per_frame = false, with_sample = false, paper_scheme_too = false, paper_scheme_only = false;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--data" && i + 1 < argc) data = argv[++i];
@@ -171,6 +173,7 @@ int main(int argc, char** argv)
     else if(a == "--rmse") per_frame = true;
     else if(a == "--sample") with_sample = true;
     else if(a == "--paper-scheme") paper_scheme_too = true;
+    else if(a == "--paper-scheme-only") paper_scheme_only = true;
     else { std::cerr << "unknown argument " << a << std::endl; return 2; }
   }
   try {
@@ -180,7 +183,7 @@ int main(int argc, char** argv)
       std::vector<Surface_mesh::Vertex_index> vs;
       for(std::size_t v = 0; v < seq.number_of_vertices(); ++v) vs.push_back(sm.add_vertex(seq.point<K::Point_3>(0, v)));
       for(const auto& t : seq.triangles()) sm.add_face(vs[t[0]], vs[t[1]], vs[t[2]]);
-      run("sample", sm, seq, rates, clusters, per_frame, paper_scheme_too);
+      run("sample", sm, seq, rates, clusters, per_frame, paper_scheme_too, paper_scheme_only);
     }
     if(!std::filesystem::is_directory(data)) {
       std::cout << "shared data not found at " << data << " (set MESH_SEQUENCE_DATA_DIR); skipped" << std::endl;
@@ -194,7 +197,7 @@ int main(int argc, char** argv)
       Surface_mesh sm;
       MSC::IO::read_reference_mesh(files.obj, sm);
       const MSC::Mesh_sequence seq = MSC::IO::read_mesh_sequence(files.obj, files.pc2);
-      run(name, sm, seq, rates, clusters, per_frame, paper_scheme_too);
+      run(name, sm, seq, rates, clusters, per_frame, paper_scheme_too, paper_scheme_only);
     }
   } catch(const std::exception& e) {
     std::cerr << "benchmark_codec: " << e.what() << std::endl;
