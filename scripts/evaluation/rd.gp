@@ -6,7 +6,7 @@ set terminal pngcairo size 1000,650 font "DejaVu Sans,11" noenhanced
 methods = system("cat rd_methods.txt")
 sequences = "cow chicken_crossing dance horse_gallop samba"
 # one colour per method (gnuplot's default cycle repeats after eight); ours in black, thick
-colors = "#000000 #999999 #1f77b4 #17becf #2ca02c #d62728 #ff7f0e #9467bd #8c564b #e377c2 #bcbd22 #7f7f7f #aec7e8"
+colors = "#000000 #999999 #1f77b4 #17becf #2ca02c #d62728 #ff7f0e #9467bd #8c564b #e377c2 #bcbd22 #7f7f7f #aec7e8 #ffbb78 #98df8a #ff9896 #c5b0d5"
 set logscale y
 set grid
 set xlabel "rate (bpvf, all bits)"
