@@ -443,6 +443,8 @@ private:
     const Residual_index& ix = residual_index();
     const std::size_t V = number_of_vertices(), G = ix.frames_per_chunk;
     cache.prediction.resize(3 * V);
+    // frames per group of the residual basis (0: none), read once rather than per frame
+    const std::size_t basis_frames = has_trajectory_basis() ? basis_index().group_frames : 0;
     for(std::size_t f = first; f < last; ++f) {
       double* out = xyz + 3 * V * (f - first);
       if(f == 0) {
@@ -460,10 +462,10 @@ private:
         cache.chunk = c;
       }
       predict(f, cache.prediction.data());
-      if(has_trajectory_basis()) {
-        const std::size_t g = (f - 1) / basis_index().group_frames;
-        Mesh_sequence_compression::internal::add_basis_contribution(basis_group(g), f - 1 - g * basis_index().group_frames,
-                                                                    V, cache.prediction.data());
+      if(basis_frames > 0) {
+        const std::size_t g = (f - 1) / basis_frames;
+        Mesh_sequence_compression::internal::add_basis_contribution(basis_group(g), f - 1 - g * basis_frames, V,
+                                                                    cache.prediction.data());
       }
       Mesh_sequence_compression::internal::reconstruct_frame(cache.prediction.data(),
                                                              cache.chunk_values.data() + 3 * V * (f - 1 - f0), ix.step,
