@@ -80,12 +80,30 @@ inline int run(int argc, char** argv)
     std::string a = argv[i];
     if(a == "--data") data = true; else prefixes.push_back(a);
   }
+  // MSC_SKIP_CASES: name prefixes separated by '|', cases left out (reported as skipped);
+  // run_sanitized_tests.sh leaves out the numerical properties the plain run has checked.
+  std::vector<std::string> left_out;
+  if(const char* env = std::getenv("MSC_SKIP_CASES")) {
+    std::string list = env, item;
+    for(char ch : list + "|") {
+      if(ch != '|') { item += ch; continue; }
+      if(!item.empty()) left_out.push_back(item);
+      item.clear();
+    }
+  }
   int passed = 0, failed = 0, skipped = 0;
   for(const Case& c : registry()) {
     const bool is_data = c.name.rfind("data/", 0) == 0;
     bool selected = prefixes.empty() ? (is_data == data) : false;
     for(const std::string& p : prefixes) selected = selected || c.name.rfind(p, 0) == 0;
     if(!selected) continue;
+    bool skip = false;
+    for(const std::string& p : left_out) skip = skip || c.name.rfind(p, 0) == 0;
+    if(skip) {
+      ++skipped;
+      std::cout << "SKIPPED " << c.name << ": left out by MSC_SKIP_CASES" << std::endl;
+      continue;
+    }
     const int before = failed_checks();
     try {
       c.body();
