@@ -166,10 +166,12 @@ public:
                                                                      Vertex_index_map> Indexed_mesh;
 
   /// builds the indexed mesh of `tm` as the constructor does (`who` prefixes the messages);
-  /// `with_adjacency` adds the adjacency rows the segmentation uses
+  /// `with_adjacency` adds the adjacency rows the segmentation uses; with `centred`, the points
+  /// are moved to put the centre of their bounding box at the origin
   template <typename NamedParameters>
   static std::shared_ptr<const Indexed_mesh> make_indexed_mesh(const TriangleMesh& tm, const NamedParameters& np,
-                                                              const std::string& who, bool with_adjacency)
+                                                              const std::string& who, bool with_adjacency,
+                                                              bool centred = false)
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;
@@ -177,7 +179,7 @@ public:
                                                   get_const_property_map(vertex_point, tm));
     const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, internal_np::geom_traits));
     auto mesh = std::make_shared<Indexed_mesh>(get_initialized_vertex_index_map(tm, np));
-    Mesh_sequence_compression::internal::build_indexed_mesh(tm, vpm, gt, who, with_adjacency, *mesh);
+    Mesh_sequence_compression::internal::build_indexed_mesh(tm, vpm, gt, who, with_adjacency, *mesh, centred);
     return mesh;
   }
 

@@ -19,6 +19,7 @@
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/residual_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/trajectory_basis.h>
 #include <CGAL/Mesh_sequence_compression/internal/mesh/vertex_adjacency.h>
+#include <CGAL/Mesh_sequence_compression/internal/stream_format/principal_axes.h>
 #include <CGAL/Mesh_sequence_compression/parameters.h>
 
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -65,7 +66,8 @@ public:
   /// a part of the stream and its size
   struct Section
   {
-    /// `header`, `reference_mesh`, `key_vector`, `transforms`, `weights`, `residuals` or `residual_basis`
+    /// `header`, `reference_mesh`, `key_vector`, `transforms`, `weights`, `residuals`, `residual_basis` or
+    /// `principal_axes`
     std::string name;
     /// its size in bytes
     std::size_t bytes;
@@ -132,6 +134,12 @@ public:
   bool has_trajectory_basis() const
   {
     return header_.find(Mesh_sequence_compression::internal::residual_basis_section) != nullptr;
+  }
+  /// returns `true` if the positions are coded in principal axes stored in the stream (see the
+  /// encoder's named parameter `principal_axes`); the decoder returns them in the input's axes.
+  bool has_principal_axes() const
+  {
+    return header_.find(Mesh_sequence_compression::internal::principal_axes_section) != nullptr;
   }
   /// returns `true` if the stream is lossless: every frame decodes to the encoder's float32 input exactly.
   bool lossless() const { return (header_.flags & Mesh_sequence_compression::internal::lossless_stream_flag) != 0; }
@@ -269,8 +277,9 @@ public:
   {
     const Mesh_sequence_compression::internal::Decoded_reference_frame& r = reference();
     std::vector<std::array<double, 3> > points(number_of_vertices());
-    for(std::size_t v = 0; v < points.size(); ++v)
-      points[v] = {{r.positions[3 * v], r.positions[3 * v + 1], r.positions[3 * v + 2]}};
+    std::vector<double> xyz(r.positions);
+    if(has_principal_axes()) principal_axes().to_input_axes(xyz.data(), number_of_vertices());
+    for(std::size_t v = 0; v < points.size(); ++v) points[v] = {{xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]}};
     if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(r.triangles))
       throw Mesh_sequence_compression::Corrupted_stream_error(
         "compressed mesh sequence: section reference_mesh: the triangles do not form an oriented 2-manifold");
@@ -331,6 +340,7 @@ private:
   typedef Mesh_sequence_compression::internal::Lossless_chunk_decoder Lossless_chunk_decoder;
   typedef Mesh_sequence_compression::internal::Basis_section_index Basis_index;
   typedef Mesh_sequence_compression::internal::Basis_group Basis_group;
+  typedef Mesh_sequence_compression::internal::Principal_axes Principal_axes;
 
   // What one call decodes into: the prediction buffer and the residual chunk last decoded.
   struct Frame_cache
@@ -356,6 +366,7 @@ private:
     std::unique_ptr<const Residual_tables> residual_tables;
     std::unique_ptr<const Basis_index> basis_index;
     std::vector<std::unique_ptr<const Basis_group> > basis_groups; // by group, decoded on first use
+    std::unique_ptr<const Principal_axes> axes;
     std::unique_ptr<Frame_cache> spare_cache;
   };
 
@@ -445,10 +456,13 @@ private:
     cache.prediction.resize(3 * V);
     // frames per group of the residual basis (0: none), read once rather than per frame
     const std::size_t basis_frames = has_trajectory_basis() ? basis_index().group_frames : 0;
+    // the positions are computed in the coding axes, then rotated into the input's
+    const Principal_axes* axes = has_principal_axes() ? &principal_axes() : nullptr;
     for(std::size_t f = first; f < last; ++f) {
       double* out = xyz + 3 * V * (f - first);
       if(f == 0) {
         std::copy(ref.positions.begin(), ref.positions.end(), out);
+        if(axes != nullptr) axes->to_input_axes(out, V);
         continue;
       }
       const std::size_t c = (f - 1) / G;
@@ -470,6 +484,7 @@ private:
       Mesh_sequence_compression::internal::reconstruct_frame(cache.prediction.data(),
                                                              cache.chunk_values.data() + 3 * V * (f - 1 - f0), ix.step,
                                                              V, out);
+      if(axes != nullptr) axes->to_input_axes(out, V);
     }
   }
 
@@ -601,6 +616,15 @@ private:
     return *state_->basis_groups[g];
   }
 
+  const Principal_axes& principal_axes_locked() const
+  {
+    namespace MSCI = Mesh_sequence_compression::internal;
+    if(!state_->axes)
+      state_->axes.reset(new Principal_axes(MSCI::read_principal_axes_section(
+        payload_locked(MSCI::principal_axes_section), length(MSCI::principal_axes_section))));
+    return *state_->axes;
+  }
+
   // Each loads its section on first use, under the lock; what it returns never changes.
   const Reference_frame& reference() const { return locked(&Mesh_sequence_decoder::reference_locked); }
   const Vertex_adjacency& adjacency() const { return locked(&Mesh_sequence_decoder::adjacency_locked); }
@@ -608,6 +632,7 @@ private:
   const Residual_index& residual_index() const { return locked(&Mesh_sequence_decoder::residual_index_locked); }
   const Residual_tables& residual_tables() const { return locked(&Mesh_sequence_decoder::residual_tables_locked); }
   const Basis_index& basis_index() const { return locked(&Mesh_sequence_decoder::basis_index_locked); }
+  const Principal_axes& principal_axes() const { return locked(&Mesh_sequence_decoder::principal_axes_locked); }
   template <typename T>
   const T& locked(const T& (Mesh_sequence_decoder::*load)() const) const
   {

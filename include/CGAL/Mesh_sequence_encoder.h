@@ -19,6 +19,7 @@
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -42,6 +43,32 @@ struct Is_point_range_range : std::false_type {};
 template <typename T>
 struct Is_point_range_range<T, std::void_t<decltype(std::begin(*std::begin(std::declval<const T&>())))> >
   : std::true_type {};
+
+/// `seq` moved by minus the centre of frame 0's bounding box (the segmentation's frames; see
+/// build_indexed_mesh(): the move is exact far from the origin).
+inline Mesh_sequence centred_sequence(const Mesh_sequence& seq)
+{
+  const std::size_t V = seq.number_of_vertices(), F = seq.number_of_frames();
+  const double* x0 = seq.frame(0);
+  double centre[3];
+  for(int a = 0; a < 3; ++a) {
+    double lo = x0[a], hi = x0[a];
+    for(std::size_t v = 0; v < V; ++v) {
+      lo = (std::min)(lo, x0[3 * v + a]);
+      hi = (std::max)(hi, x0[3 * v + a]);
+    }
+    centre[a] = 0.5 * lo + 0.5 * hi;
+  }
+  Mesh_sequence out(V, seq.triangles());
+  out.reserve_frames(F);
+  std::vector<double> frame(3 * V);
+  for(std::size_t f = 0; f < F; ++f) {
+    const double* x = seq.frame(f);
+    for(std::size_t i = 0; i < 3 * V; ++i) frame[i] = x[i] - centre[i % 3];
+    out.append_frame(static_cast<const double*>(frame.data()));
+  }
+  return out;
+}
 
 // The segmentation the encoder runs when the caller gives no vertex_cluster_map: the
 // Reeb-graph segmentation of the package on the encoder's own copy of the reference mesh,
@@ -119,6 +146,16 @@ public:
   ///     \cgalParamType{`bool`}
   ///     \cgalParamDefault{`true`}
   ///     \cgalParamExtra{ignored when `lossless` is `true`}
+  ///   \cgalParamNBegin{principal_axes}
+  ///     \cgalParamDescription{if `true`, the positions are coded in the principal axes of the motion (the
+  ///                           eigenvectors of the displacements' scatter, ties broken by frame 0's shape), stored in
+  ///                           the stream as a rotation, so that the stream of a rotated animation is that of the
+  ///                           animation itself up to rounding; if `false`, in the input's axes}
+  ///     \cgalParamType{`bool`}
+  ///     \cgalParamDefault{`true`}
+  ///     \cgalParamExtra{used with `trajectory_basis` only (the paper's scheme codes in the input's axes); ignored
+  ///                     when `lossless` is `true`}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{omit_connectivity}
   ///     \cgalParamDescription{if `true`, the stream leaves out the connectivity and the vertex order, for a receiver
   ///                           that already holds the mesh (point caches applied to a mesh it has): the reference mesh
@@ -247,6 +284,8 @@ public:
     settings_.lossless = bool(choose_parameter(get_parameter(np, MSC::internal_np::lossless), settings_.lossless));
     settings_.trajectory_basis =
       bool(choose_parameter(get_parameter(np, MSC::internal_np::trajectory_basis), settings_.trajectory_basis));
+    settings_.principal_axes =
+      bool(choose_parameter(get_parameter(np, MSC::internal_np::principal_axes), settings_.principal_axes));
     settings_.omit_connectivity =
       bool(choose_parameter(get_parameter(np, MSC::internal_np::omit_connectivity), settings_.omit_connectivity));
     settings_.progress = choose_parameter(get_parameter(np, MSC::internal_np::progress_callback),
@@ -280,7 +319,9 @@ public:
                                        + std::to_string(K));
       // the segmentation's copy of the mesh, kept by value (shared by copies of the encoder)
       typedef typename MSC::internal::Diffusion_distance_for<TriangleMesh, NamedParameters>::type Diffusion_distance;
-      const auto mesh = Diffusion_distance::make_indexed_mesh(tm, np, "Mesh_sequence_encoder", true);
+      // centred (and the frames, at encode()): the segmentation of an animation far from the
+      // origin is then that of the same animation at the origin
+      const auto mesh = Diffusion_distance::make_indexed_mesh(tm, np, "Mesh_sequence_encoder", true, true);
       choose_cluster_count_ = std::is_same<std::decay_t<decltype(get_parameter(np, MSC::internal_np::number_of_clusters))>,
                                            CGAL::internal_np::Param_not_found>::value;
       segment_ = [mesh, np, K](const MSC::Mesh_sequence& frames) {
@@ -366,7 +407,7 @@ private:
     std::size_t K = K_;
     if(segment_) {
       if(settings_.progress) settings_.progress("segmentation", 0);
-      clusters = segment_(seq);
+      clusters = segment_(MSC::internal::centred_sequence(seq));
       K = 0;
       for(std::uint32_t c : clusters) K = (std::max)(K, std::size_t(c) + 1);
       if(K > MSC::internal::max_stream_clusters)
@@ -387,14 +428,25 @@ private:
       trial_settings.threads = settings_.threads / 2;
       main_settings.threads = settings_.threads - trial_settings.threads;
     }
+    // The input in the coding axes (the motion's principal axes), one copy for both encodings.
+    const bool rotate = MSC::internal::uses_principal_axes(settings_);
+    MSC::internal::Principal_axes axes;
+    MSC::Mesh_sequence rotated;
+    if(rotate) {
+      axes = MSC::internal::fit_principal_axes(seq);
+      rotated = MSC::internal::in_coding_axes(seq, axes);
+      clock.lap("principal_axes");
+    }
+    const MSC::Mesh_sequence& coded = rotate ? rotated : seq;
+    const MSC::internal::Principal_axes* coding_axes = rotate ? &axes : nullptr;
     Statistics single;
     MSC::internal::Encoded_sequence one;
     std::exception_ptr trial_error;
     auto trial = [&]() {
       try {
         MSC::internal::Stage_clock single_clock(single);
-        one = MSC::internal::encode_sequence(seq, std::vector<std::uint32_t>(seq.number_of_vertices(), 0), 1, trial_settings,
-                                             single, single_clock);
+        one = MSC::internal::encode_sequence(coded, std::vector<std::uint32_t>(seq.number_of_vertices(), 0), 1,
+                                             trial_settings, single, single_clock, coding_axes);
         set_rates_and_errors(seq, one, single);
       } catch(...) {
         trial_error = std::current_exception();
@@ -405,7 +457,7 @@ private:
     MSC::internal::Encoded_sequence encoded;
     std::exception_ptr main_error;
     try {
-      encoded = MSC::internal::encode_sequence(seq, clusters, K, main_settings, stats, clock);
+      encoded = MSC::internal::encode_sequence(coded, clusters, K, main_settings, stats, clock, coding_axes);
       set_rates_and_errors(seq, encoded, stats);
     } catch(...) {
       main_error = std::current_exception();

@@ -176,62 +176,77 @@ bool read_shared_sequence(const std::filesystem::path& dir, const std::string& n
 // the stream size and the KG error against the original given.
 struct Coded_size_and_error { double bytes = 0, kg = 0; };
 std::vector<Coded_size_and_error> code_at_rates(const MSC::Mesh_sequence& seq, const std::vector<double>& rates,
-                                                std::size_t clusters)
+                                                std::size_t clusters, bool principal_axes = true)
 {
   const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
   std::vector<Coded_size_and_error> out;
   for(double bpvf : rates) {
     std::ostringstream os;
+    const auto np = MSC::parameters::target_bpvf(bpvf).principal_axes(principal_axes);
     if(clusters == 0) // the default number
-      CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, MSC::parameters::target_bpvf(bpvf)).encode(seq, os);
+      CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, np).encode(seq, os);
     else
-      CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, MSC::parameters::target_bpvf(bpvf).number_of_clusters(clusters))
-        .encode(seq, os);
+      CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, np.number_of_clusters(clusters)).encode(seq, os);
     out.push_back({double(os.str().size()), MSC::kg_error(seq, decode_string(os.str()))});
   }
   return out;
 }
 
-// Checks sizes within 1 % and KG errors within 1 % of the original units' for every scale
-// 10^k, and for every offset (in diagonals, float32 input) up to `checked_offset`; the figures
-// of larger offsets are printed only (the float32 limit). A rotation should change the KG error
-// by at most 5 % (issue 19); that is not met yet (up to 17 % on horse_gallop): the check is
-// only a guard at 20 % and the figures are printed.
+// Prints `r` against `base` (per rate: size and KG error, and their changes); checks that the
+// sizes change by at most `size_tol` (when positive) and the KG errors by at most `kg_tol`.
+void report_invariance(const std::string& what, const std::vector<double>& rates,
+                       const std::vector<Coded_size_and_error>& base, const std::vector<Coded_size_and_error>& r,
+                       double size_tol, double kg_tol)
+{
+  std::cout << "  " << what << ":";
+  for(std::size_t i = 0; i < rates.size(); ++i) {
+    const double ds = r[i].bytes / base[i].bytes - 1, dk = r[i].kg / base[i].kg - 1;
+    std::cout << "  " << rates[i] << " bpvf " << r[i].bytes << " B (" << std::showpos << 100 * ds << " %), KG "
+              << std::noshowpos << r[i].kg << " (" << std::showpos << 100 * dk << std::noshowpos << " %)";
+    if(size_tol > 0) MSC_CHECK(std::abs(ds) <= size_tol);
+    if(kg_tol > 0) MSC_CHECK(std::abs(dk) <= kg_tol);
+  }
+  std::cout << std::endl;
+}
+
+// The properties of issue 19 on `seq` at each rate, for the default codec:
+// - units 10^k for k in `scales`: sizes within 0.5 %, KG errors within 1 %;
+// - offsets of `offsets` bounding-box diagonals, the moved positions rounded to float32 (what
+//   a cache file holds): that data codes as the same rounded data moved back to the origin,
+//   sizes within 0.5 % and KG within 1 % (the float32 limit is the data's, not the codec's:
+//   the rounding moves the shape itself, by the figure printed);
+// - a rotation: KG within 5 % (within 1 % observed: the positions are coded in the motion's
+//   principal axes); with `principal_axes(false)`, printed when `also_input_axes`.
 void check_codec_invariance(const std::string& name, const MSC::Mesh_sequence& seq, const std::vector<double>& rates,
                             std::size_t clusters, const std::vector<int>& scales, const std::vector<double>& offsets,
-                            double checked_offset)
+                            bool also_input_axes)
 {
   const std::vector<Coded_size_and_error> base = code_at_rates(seq, rates, clusters);
   const double D = MSC::bounding_box_diagonal(seq);
-  auto report = [&](const std::string& what, const std::vector<Coded_size_and_error>& r, bool check, double kg_tol) {
-    std::cout << "  " << name << ", " << what << ":";
-    for(std::size_t i = 0; i < rates.size(); ++i) {
-      const double ds = r[i].bytes / base[i].bytes - 1, dk = r[i].kg / base[i].kg - 1;
-      std::cout << "  " << rates[i] << " bpvf " << r[i].bytes << " B (" << std::showpos << 100 * ds << " %), KG "
-                << std::noshowpos << r[i].kg << " (" << std::showpos << 100 * dk << std::noshowpos << " %)";
-      if(check) {
-        // sizes within 1 %: the rate control may land elsewhere in its window when the
-        // trajectory basis changes its number of components (10 bpvf at 10 diagonals: -0.6 %)
-        if(kg_tol < 0.05) MSC_CHECK(std::abs(ds) <= 0.01);
-        MSC_CHECK(std::abs(dk) <= kg_tol);
-      }
-    }
-    std::cout << std::endl;
-  };
   for(int k : scales)
     if(k != 0)
-      report("units 1e" + std::to_string(k), code_at_rates(msc_test::transformed_sequence(seq, msc_test::power_of_ten(k)),
-                                                          rates, clusters), true, 0.01);
+      report_invariance(name + ", units 1e" + std::to_string(k), rates, base,
+                        code_at_rates(msc_test::transformed_sequence(seq, msc_test::power_of_ten(k)), rates, clusters),
+                        0.005, 0.01);
   for(double far : offsets) {
-    std::ostringstream what;
-    what << "offset " << far << " D (float32)";
     const Eigen::Vector3d o = far * D * Eigen::Vector3d(0.48, -0.6, 0.64);
     const MSC::Mesh_sequence moved = msc_test::transformed_sequence(seq, 1.0, o, Eigen::Matrix3d::Identity(), true);
-    report(what.str(), code_at_rates(moved, rates, clusters), far <= checked_offset, 0.01);
+    const MSC::Mesh_sequence back = msc_test::transformed_sequence(moved, 1.0, -o);
+    double shift = 0; // how far the float32 rounding moved the data, in diagonals
+    for(std::size_t i = 0; i < seq.coordinates().size(); ++i)
+      shift = (std::max)(shift, std::abs(back.coordinates()[i] - seq.coordinates()[i]) / D);
+    std::ostringstream what;
+    what << name << ", offset " << far << " D as float32 (rounding moves the shape by up to " << shift
+         << " D), against the rounded data at the origin";
+    report_invariance(what.str(), rates, code_at_rates(back, rates, clusters), code_at_rates(moved, rates, clusters),
+                      0.005, 0.01);
   }
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  report("rotated", code_at_rates(msc_test::transformed_sequence(seq, 1.0, Eigen::Vector3d::Zero(), R), rates, clusters),
-         true, 0.20);
+  const MSC::Mesh_sequence turned = msc_test::transformed_sequence(seq, 1.0, Eigen::Vector3d::Zero(), R);
+  report_invariance(name + ", rotated", rates, base, code_at_rates(turned, rates, clusters), 0, 0.05);
+  if(also_input_axes)
+    report_invariance(name + ", rotated, coded in the input's axes (principal_axes(false), printed only)", rates,
+                      code_at_rates(seq, rates, clusters, false), code_at_rates(turned, rates, clusters, false), 0, 0);
 }
 
 } // namespace
@@ -782,7 +797,8 @@ MSC_TEST_CASE("trajectory_basis: the default stream has a residual basis (versio
     std::ostringstream os;
     const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(sample(), os);
     const CGAL::Mesh_sequence_decoder d(to_bytes(os.str()));
-    MSC_CHECK(d.format_version() == (basis ? 3u : 2u) && d.has_trajectory_basis() == basis);
+    MSC_CHECK(d.format_version() == (basis ? 4u : 2u) && d.has_trajectory_basis() == basis);
+    MSC_CHECK(d.has_principal_axes() == basis); // the paper's scheme codes in the input's axes
     bool listed = false;
     for(const auto& x : d.sections()) listed = listed || x.name == "residual_basis";
     MSC_CHECK(listed == basis);
@@ -799,6 +815,74 @@ MSC_TEST_CASE("trajectory_basis: the default stream has a residual basis (versio
               << s.trajectory_basis_components << " basis trajectories" << std::endl;
   }
   MSC_CHECK(kg[0] < kg[1]); // the basis pays on the sample's smooth deformation
+}
+
+MSC_TEST_CASE("principal_axes: the axes turn with the input and ignore units and place; the stream codes in them, closed loop")
+{
+  namespace MI = MSC::internal;
+  const MSC::Mesh_sequence& seq = sample();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const MI::Principal_axes a = MI::fit_principal_axes(seq);
+  const MI::Principal_axes b = MI::fit_principal_axes(msc_test::transformed_sequence(seq, 1.0, Eigen::Vector3d::Zero(), R));
+  const MI::Principal_axes c = MI::fit_principal_axes(msc_test::transformed_sequence(seq, 1e3, Eigen::Vector3d(1e5, -2e5, 3e4)));
+  double turned = 0, moved = 0, identity = 0;
+  for(int i = 0; i < 3; ++i)
+    for(int j = 0; j < 3; ++j) {
+      double ra = 0;
+      for(int k = 0; k < 3; ++k) ra += R(i, k) * a(k, j);
+      turned = (std::max)(turned, std::abs(ra - b(i, j)));
+      moved = (std::max)(moved, std::abs(a(i, j) - c(i, j)));
+      identity = (std::max)(identity, std::abs(a(i, j) - (i == j ? 1.0 : 0.0)));
+    }
+  std::cout << "  axes: rotated input " << turned << ", scaled and moved " << moved << " (max entry difference)" << std::endl;
+  MSC_CHECK(turned < 1e-9 && moved < 1e-9);
+  MSC_CHECK(identity > 0.1); // the sample's motion is not along its input axes
+  // A static sequence takes frame 0's axes, by decreasing extent: a regular tetrahedron
+  // stretched by 1, 2, 4 along x, y, z has axes z, y, x; unstretched (isotropic) it keeps the
+  // input's axes.
+  const std::vector<MSC::Mesh_sequence::Triangle> faces = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {0, 2, 3}};
+  const double regular[12] = {1, 1, 1, 1, -1, -1, -1, 1, -1, -1, -1, 1};
+  double stretched[12];
+  for(int i = 0; i < 12; ++i) stretched[i] = regular[i] * double(1 << (i % 3));
+  MSC::Mesh_sequence still(4, faces), tetra(4, faces);
+  still.append_frame(static_cast<const double*>(stretched));
+  still.append_frame(static_cast<const double*>(stretched));
+  const MI::Principal_axes s = MI::fit_principal_axes(still);
+  MSC_CHECK(std::abs(std::abs(s(2, 0)) - 1) < 1e-12 && std::abs(std::abs(s(1, 1)) - 1) < 1e-12
+            && std::abs(std::abs(s(0, 2)) - 1) < 1e-12);
+  tetra.append_frame(regular);
+  tetra.append_frame(regular);
+  MSC_CHECK(MI::fit_principal_axes(tetra).quaternion() == (std::array<double, 4>{{1, 0, 0, 0}}));
+
+  // Streams: principal axes (version 4) by default, the input's axes (version 3) on request;
+  // both decode to what the encoder measured, frame by frame as a whole, frame 0 included.
+  const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
+  const std::vector<std::size_t> clusters = octant_clusters(seq);
+  for(bool axes : {true, false}) {
+    CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+      sm, MSC::parameters::target_bpvf(6.0).vertex_cluster_map(CGAL::make_property_map(clusters)).principal_axes(axes));
+    std::ostringstream os;
+    const MSC::Mesh_sequence_encoding_statistics st = encoder.encode(seq, os);
+    const CGAL::Mesh_sequence_decoder d(to_bytes(os.str()));
+    MSC_CHECK(d.has_principal_axes() == axes && d.format_version() == (axes ? 4u : 3u));
+    const MSC::Mesh_sequence decoded = d.decode();
+    MSC_CHECK(MSC::kg_error(seq, decoded) == st.kg_error);
+    for(std::size_t f : {std::size_t(0), std::size_t(31)}) {
+      const MSC::Mesh_sequence one = d.decode_frames(f, f + 1);
+      MSC_CHECK(std::equal(one.frame(0), one.frame(0) + 3 * 642, decoded.frame(f)));
+    }
+    Surface_mesh reference;
+    d.decode_reference_mesh(reference);
+    double off = 0;
+    for(auto v : vertices(reference)) {
+      const auto& p = reference.point(v);
+      const std::size_t i = std::size_t(v);
+      off = (std::max)(off, std::abs(p.x() - decoded.frame(0)[3 * i]) + std::abs(p.y() - decoded.frame(0)[3 * i + 1])
+                                + std::abs(p.z() - decoded.frame(0)[3 * i + 2]));
+    }
+    MSC_CHECK(off == 0);
+    std::cout << "  principal_axes(" << axes << "): " << st.bytes << " bytes, KG " << st.kg_error << " %" << std::endl;
+  }
 }
 
 MSC_TEST_CASE("the default segmentation runs when no cluster map is given")
@@ -913,18 +997,12 @@ MSC_TEST_CASE("the stream does not depend on number_of_threads, lossy (default s
   MSC_CHECK(!lossless1.empty() && lossless1 == lossless3);
 }
 
-MSC_TEST_CASE("invariance: units 1e-6 to 1e6 and offsets of 1e1 to 1e3 diagonals code the same; 1e4 and a rotation printed")
+MSC_TEST_CASE("invariance: units 1e-6 to 1e6, offsets of 1e1 to 1e4 diagonals and a rotation code the same")
 {
   const MSC::Mesh_sequence seq = MSC::examples::make_sample_sequence(3, 12);
   std::vector<int> scales;
   for(int k = -6; k <= 6; ++k) scales.push_back(k);
-  // Not at 1 diagonal: there float32 rounding moves the sample's 32 frame-0 coordinates that
-  // sit exactly between two levels of its grid (a symmetric shape), and the rate control's
-  // per-axis steps follow (KG +1.1 % at 10 bpvf): a perturbation of the data, not of its place.
-  // offsets checked up to 10 diagonals only: from 100, the float32 rounding of the moved data
-  // (6e-6 of the diagonal per coordinate at 100) is coded by the trajectory basis at 10 bpvf
-  // (KG +1.1 % at 100, +5.9 % at 1000 diagonals; the paper's scheme kept within 1 % to 1000)
-  check_codec_invariance("sample", seq, {6.0, 10.0}, 7, scales, {1e1, 1e2, 1e3, 1e4}, 1e1);
+  check_codec_invariance("sample", seq, {6.0, 10.0}, 7, scales, {1e1, 1e2, 1e3, 1e4}, true);
 }
 
 // ------------------------------------------------------------------- shared data
@@ -1215,16 +1293,14 @@ MSC_TEST_CASE("data/lossless round trips of the shared sequences are bit-exact a
   }
 }
 
-MSC_TEST_CASE("data/invariance: cow and horse_gallop in units 1e-6 and 1e6, offset by 1e2 and 1e4 diagonals, rotated")
+MSC_TEST_CASE("data/invariance: cow and horse_gallop in units 1e-6 and 1e6, offset by 1e4 diagonals, rotated")
 {
   const std::filesystem::path dir = msc_test::require_data_dir();
   for(const std::string name : {"cow", "horse_gallop"}) {
     MSC::Mesh_sequence seq;
     Surface_mesh sm;
     if(!read_shared_sequence(dir, name, seq, sm)) continue;
-    // offsets printed only: at 1e2 diagonals horse_gallop's segmentation already follows the
-    // float32 rounding (192 vertices elsewhere, KG -2.4 %), at 1e4 the KG error is 14-29 % off
-    check_codec_invariance(name, seq, {2.0, 5.0}, 0, {-6, 6}, {1e2, 1e4}, 0);
+    check_codec_invariance(name, seq, {2.0, 5.0}, 0, {-6, 6}, {1e4}, false);
   }
 }
 

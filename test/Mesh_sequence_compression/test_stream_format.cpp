@@ -12,6 +12,7 @@
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/stream_header.h>
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/trajectory_basis.h>
 #include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
+#include <CGAL/Mesh_sequence_compression/internal/stream_format/principal_axes.h>
 
 #include <array>
 #include <cstdint>
@@ -325,7 +326,7 @@ MSC_TEST_CASE("container/wrong_magic_and_version")
   MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "bad magic number");
   b = s.bytes;
   b[4] = MI::stream_format_version + 1;
-  MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "unsupported format version 4");
+  MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "unsupported format version 5");
   b[4] = 1;
   MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "unsupported format version 1");
   b = s.bytes;
@@ -352,9 +353,56 @@ MSC_TEST_CASE("container/versions_and_the_residual_basis_section")
   const MI::Stream_header h = read(MI::write_stream(s.header, p));
   MSC_CHECK(h.format_version == 3 && h.find(MI::residual_basis_section) != nullptr);
   MSC_CHECK(std::string(MI::section_name(MI::residual_basis_section)) == "residual_basis");
+  // Principal axes are read from version 4 on, never in a lossless stream.
+  Test_stream t = s;
+  MI::Section_entry a;
+  a.id = MI::principal_axes_section;
+  t.header.sections.push_back(a);
+  const MI::Section_payload axes = MI::write_principal_axes_section(MI::Principal_axes(std::array<double, 4>{{0.5, 0.5, -0.5, 0.5}}));
+  std::vector<const MI::Section_payload*> pa = p;
+  pa.push_back(&axes);
+  MSC_CHECK_THROWS(read(MI::write_stream(t.header, pa)), MSC::Corrupted_stream_error, "principal axes in a stream of version 3");
+  t.header.format_version = 4;
+  MSC_CHECK(read(MI::write_stream(t.header, pa)).find(MI::principal_axes_section) != nullptr);
+  MSC_CHECK(std::string(MI::section_name(MI::principal_axes_section)) == "principal_axes");
   s.header.residual_coder = MI::lossless_float_residual_coder;
   s.header.flags = MI::lossless_stream_flag;
   MSC_CHECK_THROWS(read(MI::write_stream(s.header, p)), MSC::Corrupted_stream_error, "lossless stream");
+}
+
+MSC_TEST_CASE("principal_axes: the matrix is the quaternion's rotation, both ways inverse; the section refuses what is not one")
+{
+  // 120 degrees about (1, 1, 1): x -> y -> z -> x
+  const MI::Principal_axes r(std::array<double, 4>{{0.5, 0.5, 0.5, 0.5}});
+  const double expected[3][3] = {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}};
+  for(int i = 0; i < 3; ++i)
+    for(int j = 0; j < 3; ++j) MSC_CHECK(std::abs(r(i, j) - expected[i][j]) < 1e-15);
+  // an unnormalized quaternion is normalized: 90 degrees about z
+  const MI::Principal_axes z(std::array<double, 4>{{3, 0, 0, 3}});
+  std::vector<double> xyz = {1, 0, 0, 0.25, -2, 1e3};
+  z.to_input_axes(xyz.data(), 2); // (1,0,0) -> (0,1,0); (0.25,-2,1e3) -> (2,0.25,1e3)
+  MSC_CHECK(std::abs(xyz[0]) < 1e-15 && std::abs(xyz[1] - 1) < 1e-15 && std::abs(xyz[3] - 2) < 1e-14
+            && std::abs(xyz[4] - 0.25) < 1e-14 && xyz[5] == 1e3);
+  z.to_coding_axes(xyz.data(), 2);
+  const double back[6] = {1, 0, 0, 0.25, -2, 1e3};
+  for(int i = 0; i < 6; ++i) MSC_CHECK(std::abs(xyz[std::size_t(i)] - back[i]) < 1e-12);
+  // the section: four float64 of a unit quaternion, read back exactly
+  const MI::Section_payload p = MI::write_principal_axes_section(r);
+  MSC_CHECK(p.bytes.size() == 32 && p.checked_prefix == 32);
+  const MI::Principal_axes read_back = MI::read_principal_axes_section(p.bytes.data(), p.bytes.size());
+  MSC_CHECK(read_back.quaternion() == r.quaternion());
+  std::vector<std::uint8_t> b = p.bytes;
+  b.pop_back();
+  MSC_CHECK_THROWS(MI::read_principal_axes_section(b.data(), b.size()), MSC::Corrupted_stream_error, "principal_axes");
+  b = p.bytes;
+  b.push_back(0);
+  MSC_CHECK_THROWS(MI::read_principal_axes_section(b.data(), b.size()), MSC::Corrupted_stream_error, "bytes after");
+  const MI::Section_payload half = MI::write_principal_axes_section(MI::Principal_axes(std::array<double, 4>{{1, 0, 0, 0}}));
+  b = half.bytes;
+  b[7] = 0x3F; b[6] = 0xE0; // w: 1.0 -> 0.5, no longer a unit quaternion
+  MSC_CHECK_THROWS(MI::read_principal_axes_section(b.data(), b.size()), MSC::Corrupted_stream_error, "not a unit quaternion");
+  b[7] = 0x7F; b[6] = 0xF8; // a NaN
+  MSC_CHECK_THROWS(MI::read_principal_axes_section(b.data(), b.size()), MSC::Corrupted_stream_error, "non-finite");
 }
 
 MSC_TEST_CASE("container/truncated_and_extended")

@@ -35,7 +35,7 @@ inline int run_encode(int argc, char** argv)
   double rate = 0;
   unsigned clusters = 30, reference_bits = 12, side_bits = 12;
   unsigned threads = MSC::internal::default_number_of_threads();
-  bool as_json = false, lossless = false, paper_scheme = false, no_connectivity = false;
+  bool as_json = false, lossless = false, paper_scheme = false, no_connectivity = false, input_axes = false;
   app.add_option("--mesh", mesh, "reference mesh (OBJ/OFF/PLY): connectivity and vertex order")->required();
   app.add_option("--frames", frames, "the frames, frame 0 first: PC2 caches (concatenated) or one mesh file per frame")
     ->required();
@@ -46,7 +46,9 @@ inline int run_encode(int argc, char** argv)
                                          "(no rate target)");
   bpvf_option->excludes(lossless_option);
   app.add_flag("--paper-scheme", paper_scheme,
-               "code the prediction errors frame by frame only, as the paper does (no trajectory basis)");
+               "code the prediction errors frame by frame only, as the paper does (no trajectory basis, input axes)");
+  app.add_flag("--input-axes", input_axes,
+               "code the positions in the input's axes rather than in the principal axes of the motion");
   CLI::Option* clusters_option = app.add_option(
     "--clusters", clusters, "number of clusters of the segmentation (default 30, or 1 when the encoder finds it better)");
   app.add_option("--reference-bits", reference_bits, "quantization bits of frame 0 (default 12)");
@@ -79,6 +81,7 @@ inline int run_encode(int argc, char** argv)
             .side_information_quantization_bits(side_bits)
             .lossless(lossless)
             .trajectory_basis(!paper_scheme)
+            .principal_axes(!input_axes)
             .omit_connectivity(no_connectivity)
             .number_of_threads(threads)
             .progress_callback(progress);

@@ -45,6 +45,7 @@ inline int run_info(int argc, char** argv)
     out["residual_coder"] = d.residual_coder_name();
     out["lossless"] = d.lossless();
     out["trajectory_basis"] = d.has_trajectory_basis();
+    out["principal_axes"] = d.has_principal_axes();
     out["connectivity"] = d.has_connectivity();
     if(!d.has_connectivity()) out["connectivity_hash"] = hex_hash(d.connectivity_hash());
     out["target_bpvf"] = d.target_bpvf();
@@ -63,6 +64,7 @@ inline int run_info(int argc, char** argv)
                 << d.side_information_quantization_bits() << " bits; residual coder " << d.residual_coder_name()
                 << " (id " << d.residual_coder() << ")";
       if(d.has_trajectory_basis()) std::cout << "; trajectory basis";
+      if(d.has_principal_axes()) std::cout << "; principal axes";
       if(d.lossless()) std::cout << "; lossless\n";
       else std::cout << "; target " << d.target_bpvf() << " bpvf\n";
       if(d.has_connectivity()) std::cout << "  connectivity: in the stream\n";

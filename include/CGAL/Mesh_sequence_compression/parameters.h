@@ -50,6 +50,7 @@ CGAL_MSC_NAMED_PARAMETER_TAG(number_of_threads)
 CGAL_MSC_NAMED_PARAMETER_TAG(quantization_rounding)
 CGAL_MSC_NAMED_PARAMETER_TAG(trajectory_basis)
 CGAL_MSC_NAMED_PARAMETER_TAG(omit_connectivity)
+CGAL_MSC_NAMED_PARAMETER_TAG(principal_axes)
 #undef CGAL_MSC_NAMED_PARAMETER_TAG
 
 // Our parameters, one a line: the member and free functions of each (its tag is NAME##_t above).
@@ -74,7 +75,8 @@ CGAL_MSC_NAMED_PARAMETER_TAG(omit_connectivity)
   X(max_motion_iterations)                   \
   X(quantization_rounding)                   \
   X(trajectory_basis)                        \
-  X(omit_connectivity)
+  X(omit_connectivity)                       \
+  X(principal_axes)
 
 // The CGAL parameters the package reads, one a line (function name, CGAL tag type), so that
 // our chains continue after them.
@@ -185,6 +187,9 @@ template <typename K> unspecified_type lossless(const K& k);
 /// Whether the encoder approximates the prediction errors by a trajectory basis before coding
 /// what is left frame by frame (a `bool`; default `true`; `false` is the paper's scheme).
 template <typename K> unspecified_type trajectory_basis(const K& k);
+/// Whether the encoder codes the positions in the principal axes of the motion, stored in the
+/// stream, rather than in the input's axes (a `bool`; default `true`; with `trajectory_basis` only).
+template <typename K> unspecified_type principal_axes(const K& k);
 /// Number of threads the encoder and the eigensolver of the diffusion distance may use (an
 /// `unsigned int`; default `std::thread::hardware_concurrency()`, and at least 1: 1 runs
 /// everything on the calling thread). Streams and results do not depend on it.

@@ -23,6 +23,7 @@ struct Encoder_settings
   double rounding = 0.4; // the default of quantization_rounding: a small dead zone (see quantize_residual)
   bool lossless = false;  // lossless float32 residual coder, every frame exact; no rate control
   bool trajectory_basis = true; // false: the paper's scheme (no residual_basis section, a version 2 stream)
+  bool principal_axes = true; // code in the motion's principal axes (with the trajectory basis only)
   bool omit_connectivity = false; // the stream keeps frame 0 and a hash of the connectivity, not the connectivity
   std::function<void(const char*, double)> progress;
 

@@ -21,6 +21,7 @@
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/residual_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/trajectory_basis.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/stream_header.h>
+#include <CGAL/Mesh_sequence_compression/internal/stream_format/principal_axes.h>
 
 #include <algorithm>
 #include <array>
@@ -80,6 +81,7 @@ struct Quantized_residuals
   {
     std::vector<const Section_payload*> p = {&side.reference, &side.keys, &side.transforms, &side.weights, &section};
     if(!basis.empty()) p.push_back(&basis_section);
+    if(!side.principal_axes.bytes.empty()) p.push_back(&side.principal_axes);
     return p;
   }
 };
@@ -194,13 +196,15 @@ inline Quantized_residuals encode_residuals_at_rate(const Prediction_errors& err
 
 /// The decoder's reconstruction of every frame, exactly.
 inline Mesh_sequence reconstruct_sequence(const Mesh_sequence& seq, const Side_information& side,
-                                          const Prediction_errors& errors, const Quantized_residuals& q)
+                                          const Prediction_errors& errors, const Quantized_residuals& q,
+                                          const Principal_axes* axes = nullptr)
 {
   const std::size_t V = seq.number_of_vertices(), F = seq.number_of_frames();
   Mesh_sequence decoded(V, seq.triangles());
   decoded.reserve_frames(F);
-  decoded.append_frame(side.frame0.data());
-  std::vector<double> frame(3 * V);
+  std::vector<double> frame(side.frame0.begin(), side.frame0.end());
+  if(axes != nullptr) axes->to_input_axes(frame.data(), V); // the decoder's last step
+  decoded.append_frame(static_cast<const double*>(frame.data()));
   std::vector<double> prediction(3 * V);
   for(std::size_t i = 1; i < F; ++i) {
     const double* p = errors.prediction.data() + 3 * V * (i - 1);
@@ -211,7 +215,8 @@ inline Mesh_sequence reconstruct_sequence(const Mesh_sequence& seq, const Side_i
       p = prediction.data();
     }
     reconstruct_frame(p, q.values.data() + 3 * V * (i - 1), q.steps, V, frame.data());
-    decoded.append_frame(frame.data());
+    if(axes != nullptr) axes->to_input_axes(frame.data(), V);
+    decoded.append_frame(static_cast<const double*>(frame.data()));
   }
   return decoded;
 }

@@ -15,8 +15,10 @@
 #include <CGAL/Mesh_sequence_compression/internal/encoder/input_checks.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/lossless_encoding.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/lossy_encoding.h>
+#include <CGAL/Mesh_sequence_compression/internal/encoder/principal_axes_fitting.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/side_information.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/stream_header.h>
+#include <CGAL/Mesh_sequence_compression/internal/stream_format/principal_axes.h>
 
 #include <cstdint>
 #include <vector>
@@ -28,6 +30,13 @@ namespace internal {
 
 /// Whether a stream written with `settings` has a residual basis section.
 inline bool uses_trajectory_basis(const Encoder_settings& settings) { return settings.trajectory_basis && !settings.lossless; }
+
+/// Whether a stream written with `settings` is coded in principal axes (a principal_axes
+/// section): with the trajectory basis only, so that the paper's scheme stays as it was.
+inline bool uses_principal_axes(const Encoder_settings& settings)
+{
+  return settings.principal_axes && uses_trajectory_basis(settings);
+}
 
 /// The header of a stream of `seq` with `K` clusters; the section entries are filled when
 /// the stream is written.
@@ -47,7 +56,8 @@ inline Stream_header make_stream_header(const Mesh_sequence& seq, std::size_t K,
   std::vector<std::uint8_t> ids = {reference_mesh_section, key_vector_section, transforms_section, weights_section,
                                    residuals_section};
   if(uses_trajectory_basis(settings)) ids.push_back(residual_basis_section);
-  header.format_version = uses_trajectory_basis(settings) ? 3 : 2;
+  if(uses_principal_axes(settings)) ids.push_back(principal_axes_section);
+  header.format_version = uses_principal_axes(settings) ? 4 : uses_trajectory_basis(settings) ? 3 : 2;
   for(std::uint8_t id : ids) {
     Section_entry e;
     e.id = id;
@@ -66,11 +76,15 @@ struct Encoded_sequence
 };
 
 /// Encodes `seq` with the key vector `cluster` (values in [0, K)); fills the sizes, steps and
-/// iterations of `stats` (the caller computes rates and errors from the result).
+/// iterations of `stats` (the caller computes rates and errors from the result). When
+/// `uses_principal_axes(settings)`, `seq` is the input in the coding axes `axes` (see
+/// in_coding_axes()) and the reconstruction is returned in the input's axes.
 inline Encoded_sequence encode_sequence(const Mesh_sequence& seq, const std::vector<std::uint32_t>& cluster,
                                         std::size_t K, const Encoder_settings& settings,
-                                        Mesh_sequence_encoding_statistics& stats, Stage_clock& clock)
+                                        Mesh_sequence_encoding_statistics& stats, Stage_clock& clock,
+                                        const Principal_axes* axes = nullptr)
 {
+  CGAL_precondition((axes != nullptr) == uses_principal_axes(settings));
   stats.number_of_vertices = seq.number_of_vertices();
   stats.number_of_frames = seq.number_of_frames();
   stats.number_of_clusters = K;
@@ -78,6 +92,7 @@ inline Encoded_sequence encode_sequence(const Mesh_sequence& seq, const std::vec
 
   Side_information side(seq.number_of_vertices(), seq.triangles());
   encode_side_information(seq, cluster, K, settings, clock, side);
+  if(axes != nullptr) side.principal_axes = write_principal_axes_section(*axes);
   Stream_header header = make_stream_header(seq, K, settings);
 
   Encoded_sequence out;
@@ -95,7 +110,7 @@ inline Encoded_sequence encode_sequence(const Mesh_sequence& seq, const std::vec
     stats.minimum_bpvf = q.minimum_bpvf;
     for(int a = 0; a < 3; ++a) stats.residual_steps[a] = q.steps[a];
     clock.lap("rate_control");
-    out.reconstruction = reconstruct_sequence(seq, side, errors, q);
+    out.reconstruction = reconstruct_sequence(seq, side, errors, q, axes);
     stats.trajectory_basis_components = q.basis_components;
     residuals = std::move(q.section);
     basis = std::move(q.basis_section);
@@ -104,6 +119,7 @@ inline Encoded_sequence encode_sequence(const Mesh_sequence& seq, const std::vec
   settings.report("writing", 0);
   std::vector<const Section_payload*> payloads = {&side.reference, &side.keys, &side.transforms, &side.weights, &residuals};
   if(uses_trajectory_basis(settings)) payloads.push_back(&basis);
+  if(axes != nullptr) payloads.push_back(&side.principal_axes);
   out.bytes = write_stream(header, payloads);
   out.reference_bytes = side.reference.bytes.size();
   stats.bytes = out.bytes.size();

@@ -35,6 +35,7 @@ struct Side_information
   Vertex_adjacency adjacency;
   Motion_model model;         // as the decoder will dequantize it
   Section_payload reference, keys, transforms, weights;
+  Section_payload principal_axes; // empty when the stream is coded in the input's axes
 
   Side_information(std::size_t V, const std::vector<Mesh_sequence::Triangle>& triangles) : adjacency(V, triangles) {}
 };

@@ -187,9 +187,13 @@ struct Indexed_triangle_mesh : Indexed_mesh
 // Builds `out` from `tm` (`who` prefixes the messages). Throws Invalid_input_error on a mesh
 // with no vertex, a face that is not a triangle, a vertex index map that is not a bijection
 // onto [0, V), or a non-finite coordinate. Coordinates come through the traits' functors.
+// With `centred`, the points are moved by minus the centre of their bounding box (the
+// encoder's copy: far from the origin, differences of coordinates would keep only the bits
+// the offset leaves, and the segmentation would follow the offset's rounding; the move itself
+// is exact there, the coordinates and the centre being within a factor 2 of each other).
 template <typename TriangleMesh, typename VertexPointMap, typename GeomTraits, typename IndexedTriangleMesh>
 void build_indexed_mesh(const TriangleMesh& tm, VertexPointMap vpm, const GeomTraits& gt, const std::string& who,
-                        bool with_adjacency, IndexedTriangleMesh& out)
+                        bool with_adjacency, IndexedTriangleMesh& out, bool centred = false)
 {
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
   const std::size_t nv = static_cast<std::size_t>(num_vertices(tm));
@@ -220,6 +224,22 @@ void build_indexed_mesh(const TriangleMesh& tm, VertexPointMap vpm, const GeomTr
         throw Invalid_input_error(who + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
   }
 
+  if(centred) {
+    std::array<double, 3> lo = points[0], hi = points[0];
+    for(const auto& p : points)
+      for(int a = 0; a < 3; ++a) {
+        lo[a] = (std::min)(lo[a], p[a]);
+        hi[a] = (std::max)(hi[a], p[a]);
+      }
+    const auto minus_centre = gt.construct_vector_3_object()(-(0.5 * lo[0] + 0.5 * hi[0]), -(0.5 * lo[1] + 0.5 * hi[1]),
+                                                             -(0.5 * lo[2] + 0.5 * hi[2]));
+    const auto translate = gt.construct_translated_point_3_object();
+    for(std::size_t i = 0; i < nv; ++i) {
+      out.kernel_points[i] = translate(out.kernel_points[i], minus_centre);
+      const auto& p = out.kernel_points[i];
+      points[i] = {{CGAL::to_double(x(p)), CGAL::to_double(y(p)), CGAL::to_double(z(p))}};
+    }
+  }
   std::vector<Indexed_mesh::Triangle> triangles;
   triangles_by_index(tm, out.vertex_index_map, triangles); // all triangles: checked above
   if(with_adjacency)

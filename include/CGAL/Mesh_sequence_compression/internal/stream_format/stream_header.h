@@ -27,9 +27,10 @@ namespace Mesh_sequence_compression {
 namespace internal {
 
 constexpr std::uint8_t stream_magic[4] = {'M', 'S', 'Q', 'C'};
-// Version 3 added the optional residual_basis section; a stream without it is written as
-// version 2, so the paper's scheme writes the streams it always wrote.
-constexpr std::uint16_t stream_format_version = 3;
+// Version 3 added the optional residual_basis section, version 4 the optional principal_axes
+// section; a stream is written with the oldest version that has its sections, so the paper's
+// scheme writes the version 2 streams it always wrote.
+constexpr std::uint16_t stream_format_version = 4;
 constexpr std::uint16_t oldest_stream_format_version = 2;
 
 // Limits a header must respect (far above any real animation, low enough that nothing
@@ -47,7 +48,8 @@ enum Section_id : std::uint8_t {
   transforms_section = 3,     ///< per-cluster, per-frame affine transforms
   weights_section = 4,        ///< per-vertex cluster weights
   residuals_section = 5,      ///< quantized prediction errors, chunked by groups of frames
-  residual_basis_section = 6  ///< trajectory basis of the prediction errors (version 3, optional)
+  residual_basis_section = 6, ///< trajectory basis of the prediction errors (version 3, optional)
+  principal_axes_section = 7  ///< the rotation into the axes the positions are coded in (version 4, optional)
 };
 
 inline const char* section_name(std::uint8_t id)
@@ -59,6 +61,7 @@ inline const char* section_name(std::uint8_t id)
   case weights_section: return "weights";
   case residuals_section: return "residuals";
   case residual_basis_section: return "residual_basis";
+  case principal_axes_section: return "principal_axes";
   default: return "unknown";
   }
 }
@@ -268,6 +271,8 @@ inline Stream_header read_stream_header(const std::uint8_t* data, std::size_t si
     if(h.find(s.id) != nullptr) b.fail("section " + std::string(section_name(s.id)) + " appears twice");
     if(s.id == residual_basis_section && (version < 3 || (h.flags & lossless_stream_flag) != 0))
       b.fail("a residual basis in a version 2 or lossless stream");
+    if(s.id == principal_axes_section && (version < 4 || (h.flags & lossless_stream_flag) != 0))
+      b.fail("principal axes in a stream of version 3 or less, or lossless");
     if(s.length > stream_size || offset + s.length > stream_size)
       throw Corrupted_stream_error(who + ": truncated stream (section " + section_name(s.id) + " ends at byte "
                                    + std::to_string(offset + s.length) + ", the stream has " + std::to_string(stream_size)
@@ -282,8 +287,8 @@ inline Stream_header read_stream_header(const std::uint8_t* data, std::size_t si
   for(std::uint8_t id : {reference_mesh_section, key_vector_section, transforms_section, weights_section, residuals_section})
     if(h.find(id) == nullptr)
       throw Corrupted_stream_error(who + ": section " + section_name(id) + " is missing");
-  for(std::uint8_t id : {reference_mesh_section, key_vector_section, weights_section})
-    if(h.find(id)->checked != h.find(id)->length)
+  for(std::uint8_t id : {reference_mesh_section, key_vector_section, weights_section, principal_axes_section})
+    if(h.find(id) != nullptr && h.find(id)->checked != h.find(id)->length)
       throw Corrupted_stream_error(who + ": section " + section_name(id) + " is not covered by its CRC");
   return h;
 }
