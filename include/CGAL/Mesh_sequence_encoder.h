@@ -146,6 +146,7 @@ public:
   ///     \cgalParamType{`bool`}
   ///     \cgalParamDefault{`true`}
   ///     \cgalParamExtra{ignored when `lossless` is `true`}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{principal_axes}
   ///     \cgalParamDescription{if `true`, the positions are coded in the principal axes of the motion (the
   ///                           eigenvectors of the displacements' scatter, ties broken by frame 0's shape), stored in
