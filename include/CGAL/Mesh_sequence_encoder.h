@@ -48,7 +48,7 @@ struct Is_point_range_range<T, std::void_t<decltype(std::begin(*std::begin(std::
 /// build_indexed_mesh(): the move is exact far from the origin).
 inline Mesh_sequence centred_sequence(const Mesh_sequence& seq)
 {
-  const std::size_t V = seq.number_of_vertices(), F = seq.number_of_frames();
+  const std::size_t V = seq.number_of_vertices();
   const double* x0 = seq.frame(0);
   double centre[3];
   for(int a = 0; a < 3; ++a) {
@@ -59,15 +59,9 @@ inline Mesh_sequence centred_sequence(const Mesh_sequence& seq)
     }
     centre[a] = 0.5 * lo + 0.5 * hi;
   }
-  Mesh_sequence out(V, seq.triangles());
-  out.reserve_frames(F);
-  std::vector<double> frame(3 * V);
-  for(std::size_t f = 0; f < F; ++f) {
-    const double* x = seq.frame(f);
-    for(std::size_t i = 0; i < 3 * V; ++i) frame[i] = x[i] - centre[i % 3];
-    out.append_frame(static_cast<const double*>(frame.data()));
-  }
-  return out;
+  return edited_copy(seq, [&](double* xyz) {
+    for(std::size_t i = 0; i < 3 * V; ++i) xyz[i] -= centre[i % 3];
+  });
 }
 
 // The segmentation the encoder runs when the caller gives no vertex_cluster_map: the

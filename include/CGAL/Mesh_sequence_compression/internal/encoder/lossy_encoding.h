@@ -79,10 +79,7 @@ struct Quantized_residuals
   /// the sections of the stream, in the order of the header made by make_stream_header().
   std::vector<const Section_payload*> payloads(const Side_information& side) const
   {
-    std::vector<const Section_payload*> p = {&side.reference, &side.keys, &side.transforms, &side.weights, &section};
-    if(!basis.empty()) p.push_back(&basis_section);
-    if(!side.principal_axes.bytes.empty()) p.push_back(&side.principal_axes);
-    return p;
+    return stream_payloads(side, section, basis.empty() ? nullptr : &basis_section);
   }
 };
 

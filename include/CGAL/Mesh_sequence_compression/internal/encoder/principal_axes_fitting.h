@@ -28,6 +28,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -120,8 +121,9 @@ inline Principal_axes fit_principal_axes(const Mesh_sequence& seq)
   return Principal_axes(rotation_quaternion(M));
 }
 
-/// `seq` in the coding axes of `axes` (y = M^T x for every position).
-inline Mesh_sequence in_coding_axes(const Mesh_sequence& seq, const Principal_axes& axes)
+/// A copy of `seq` whose frames are passed through `edit(double* xyz)` (3 V values) on the way.
+template <typename EditFrame>
+Mesh_sequence edited_copy(const Mesh_sequence& seq, EditFrame edit)
 {
   const std::size_t V = seq.number_of_vertices(), F = seq.number_of_frames();
   Mesh_sequence out(V, seq.triangles());
@@ -129,10 +131,17 @@ inline Mesh_sequence in_coding_axes(const Mesh_sequence& seq, const Principal_ax
   std::vector<double> frame(3 * V);
   for(std::size_t f = 0; f < F; ++f) {
     std::copy(seq.frame(f), seq.frame(f) + 3 * V, frame.begin());
-    axes.to_coding_axes(frame.data(), V);
+    edit(frame.data());
     out.append_frame(static_cast<const double*>(frame.data()));
   }
   return out;
+}
+
+/// `seq` in the coding axes of `axes` (y = M^T x for every position).
+inline Mesh_sequence in_coding_axes(const Mesh_sequence& seq, const Principal_axes& axes)
+{
+  const std::size_t V = seq.number_of_vertices();
+  return edited_copy(seq, [&](double* xyz) { axes.to_coding_axes(xyz, V); });
 }
 
 } // namespace internal

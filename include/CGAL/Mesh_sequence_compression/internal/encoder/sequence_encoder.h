@@ -117,10 +117,7 @@ inline Encoded_sequence encode_sequence(const Mesh_sequence& seq, const std::vec
   }
 
   settings.report("writing", 0);
-  std::vector<const Section_payload*> payloads = {&side.reference, &side.keys, &side.transforms, &side.weights, &residuals};
-  if(uses_trajectory_basis(settings)) payloads.push_back(&basis);
-  if(axes != nullptr) payloads.push_back(&side.principal_axes);
-  out.bytes = write_stream(header, payloads);
+  out.bytes = write_stream(header, stream_payloads(side, residuals, uses_trajectory_basis(settings) ? &basis : nullptr));
   out.reference_bytes = side.reference.bytes.size();
   stats.bytes = out.bytes.size();
   stats.section_bytes.clear();

@@ -40,6 +40,17 @@ struct Side_information
   Side_information(std::size_t V, const std::vector<Mesh_sequence::Triangle>& triangles) : adjacency(V, triangles) {}
 };
 
+/// The sections of a stream, in the order of the header made by make_stream_header(): the side
+/// information, `residuals`, `basis` (none: nullptr), the principal axes if there are any.
+inline std::vector<const Section_payload*> stream_payloads(const Side_information& side, const Section_payload& residuals,
+                                                           const Section_payload* basis)
+{
+  std::vector<const Section_payload*> p = {&side.reference, &side.keys, &side.transforms, &side.weights, &residuals};
+  if(basis != nullptr) p.push_back(basis);
+  if(!side.principal_axes.bytes.empty()) p.push_back(&side.principal_axes);
+  return p;
+}
+
 /// Codes the reference frame, the key vector `cluster` (values in [0, K)), the transforms and
 /// the weights of `seq`.
 inline void encode_side_information(const Mesh_sequence& seq, const std::vector<std::uint32_t>& cluster, std::size_t K,
