@@ -20,6 +20,7 @@
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/trajectory_basis.h>
 #include <CGAL/Mesh_sequence_compression/internal/mesh/vertex_adjacency.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/principal_axes.h>
+#include <CGAL/Mesh_sequence_compression/internal/stream_format/quality_target.h>
 #include <CGAL/Mesh_sequence_compression/parameters.h>
 
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -66,8 +67,8 @@ public:
   /// a part of the stream and its size
   struct Section
   {
-    /// `header`, `reference_mesh`, `key_vector`, `transforms`, `weights`, `residuals`, `residual_basis` or
-    /// `principal_axes`
+    /// `header`, `reference_mesh`, `key_vector`, `transforms`, `weights`, `residuals`, `residual_basis`,
+    /// `principal_axes` or `quality_target`
     std::string name;
     /// its size in bytes
     std::size_t bytes;
@@ -143,8 +144,21 @@ public:
   }
   /// returns `true` if the stream is lossless: every frame decodes to the encoder's float32 input exactly.
   bool lossless() const { return (header_.flags & Mesh_sequence_compression::internal::lossless_stream_flag) != 0; }
-  /// returns the rate the encoder was asked for, in bits per vertex per frame.
+  /// returns the rate the encoder was asked for, in bits per vertex per frame (0 for a quality target).
   double target_bpvf() const { return header_.target_bpvf; }
+  /// returns what the stream was encoded for: a rate (`target` the rate asked for, `achieved` the
+  /// stream's rate), or a quality target of the encoder (`target_kg_error`, `max_vertex_error`) and what
+  /// the decoded sequence achieves, as the encoder measured it on what this decoder computes.
+  /// \throws Mesh_sequence_compression::Corrupted_stream_error if the stream's quality_target section is corrupted.
+  Mesh_sequence_compression::Encoding_target encoding_target() const
+  {
+    namespace MSCI = Mesh_sequence_compression::internal;
+    if(header_.find(MSCI::quality_target_section) == nullptr)
+      return {Mesh_sequence_compression::Encoding_target_kind::rate, target_bpvf(), bpvf()};
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    return MSCI::read_quality_target_section(payload_locked(MSCI::quality_target_section),
+                                             length(MSCI::quality_target_section));
+  }
   /// returns the size of the stream in bytes.
   std::size_t size_in_bytes() const { return bytes_->size(); }
   /// returns the rate of the stream in bits per vertex per frame.

@@ -123,6 +123,33 @@ public:
   ///     \cgalParamType{`double`}
   ///     \cgalParamDefault{6}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{target_kg_error}
+  ///     \cgalParamDescription{a KG error to meet, in percent, replacing `target_bpvf`: the encoder chooses the
+  ///                           residual steps so that the decoded sequence's KG error (checked on what the decoder will
+  ///                           compute) lies between 0.97 and 1 times it, never above}
+  ///     \cgalParamType{a positive `double`}
+  ///     \cgalParamDefault{none (a rate target)}
+  ///     \cgalParamExtra{exclusive with `target_bpvf`, `max_vertex_error`, `relative_max_vertex_error` and `lossless`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{max_vertex_error}
+  ///     \cgalParamDescription{a bound on the Euclidean distance between every decoded vertex of every frame (frame 0
+  ///                           included) and the input, in mesh units, replacing `target_bpvf`: a guarantee, checked by the
+  ///                           encoder on what the decoder will compute, in double precision and rounded to float32,
+  ///                           whichever frames are decoded. The encoder spends the least rate it can under the bound
+  ///                           (frame 0's quantization bits, the lattice of the residuals, each residual moved towards
+  ///                           zero while its vertex keeps the bound); a bound below what the lossy coder can keep (near
+  ///                           the float32 precision of the coordinates) is met by the lossless coder}
+  ///     \cgalParamType{a positive `double`}
+  ///     \cgalParamDefault{none (a rate target)}
+  ///     \cgalParamExtra{exclusive with `target_bpvf`, `target_kg_error`, `relative_max_vertex_error` and `lossless`;
+  ///                     `reference_quantization_bits` and `quantization_rounding` are then chosen by the encoder}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{relative_max_vertex_error}
+  ///     \cgalParamDescription{the bound of `max_vertex_error` as a fraction of the bounding-box diagonal of frame 0}
+  ///     \cgalParamType{a positive `double`}
+  ///     \cgalParamDefault{none (a rate target)}
+  ///     \cgalParamExtra{exclusive with `target_bpvf`, `target_kg_error`, `max_vertex_error` and `lossless`}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{lossless}
   ///     \cgalParamDescription{if `true`, the stream decodes to the input's float32 coordinates bit for bit, frame 0
   ///                           included: each coordinate's prediction error is coded as sign, exponent and mantissa
@@ -277,6 +304,7 @@ public:
       if(b < 4 || b > 24)
         throw MSC::Invalid_input_error("Mesh_sequence_encoder: quantization bits must be in [4, 24], got " + std::to_string(b));
     settings_.lossless = bool(choose_parameter(get_parameter(np, MSC::internal_np::lossless), settings_.lossless));
+    set_quality_target(np);
     settings_.trajectory_basis =
       bool(choose_parameter(get_parameter(np, MSC::internal_np::trajectory_basis), settings_.trajectory_basis));
     settings_.principal_axes =
@@ -325,7 +353,7 @@ public:
     }
   }
 
-  /// sets the target rate, in bits per vertex per frame.
+  /// sets the target rate, in bits per vertex per frame, replacing a quality target.
   /// \throws Mesh_sequence_compression::Invalid_input_error if `bpvf` is not a positive finite number.
   void set_target_bpvf(double bpvf)
   {
@@ -333,9 +361,42 @@ public:
       throw Mesh_sequence_compression::Invalid_input_error("Mesh_sequence_encoder: the target rate must be a positive number of "
                                                            "bits per vertex per frame, got " + std::to_string(bpvf));
     settings_.target_bpvf = bpvf;
+    settings_.target = Mesh_sequence_compression::Encoding_target_kind::rate; // replaces a quality target
+    relative_max_vertex_error_ = 0;
   }
-  /// returns the target rate, in bits per vertex per frame.
+  /// sets a KG error target, in percent, replacing the rate target (named parameter `target_kg_error`).
+  /// \throws Mesh_sequence_compression::Invalid_input_error if `percent` is not a positive finite number or the
+  /// encoder is lossless.
+  void set_target_kg_error(double percent)
+  {
+    check_not_lossless();
+    settings_.target_kg_error = positive_target(percent, "target_kg_error");
+    settings_.target = Mesh_sequence_compression::Encoding_target_kind::kg_error;
+    relative_max_vertex_error_ = 0;
+  }
+  /// sets a bound on every vertex's error, in mesh units, replacing the rate target (named parameter
+  /// `max_vertex_error`).
+  /// \throws as `set_target_kg_error()`.
+  void set_max_vertex_error(double bound)
+  {
+    check_not_lossless();
+    settings_.max_vertex_error = positive_target(bound, "max_vertex_error");
+    settings_.target = Mesh_sequence_compression::Encoding_target_kind::max_vertex_error;
+    relative_max_vertex_error_ = 0;
+  }
+  /// sets a bound on every vertex's error as a fraction of the bounding-box diagonal of frame 0, replacing
+  /// the rate target (named parameter `relative_max_vertex_error`).
+  /// \throws as `set_target_kg_error()`.
+  void set_relative_max_vertex_error(double fraction)
+  {
+    check_not_lossless();
+    relative_max_vertex_error_ = positive_target(fraction, "relative_max_vertex_error");
+    settings_.target = Mesh_sequence_compression::Encoding_target_kind::max_vertex_error;
+  }
+  /// returns the target rate, in bits per vertex per frame (meaningless when `target_kind()` is not `rate`).
   double target_bpvf() const { return settings_.target_bpvf; }
+  /// returns the kind of target the encoder meets (`rate` unless a quality target was given).
+  Mesh_sequence_compression::Encoding_target_kind target_kind() const { return settings_.target; }
   /// returns `true` if the encoder works losslessly (named parameter `lossless`).
   bool lossless() const { return settings_.lossless; }
   /// returns `true` if the stream leaves out the connectivity (named parameter `omit_connectivity`).
@@ -391,11 +452,56 @@ public:
   }
 
 private:
+  template <typename NamedParameters>
+  void set_quality_target(const NamedParameters& np)
+  {
+    namespace MSC = Mesh_sequence_compression;
+    using MSC::parameters::get_parameter;
+    using MSC::parameters::choose_parameter;
+    auto given = [](const auto& p) {
+      return !std::is_same<std::decay_t<decltype(p)>, CGAL::internal_np::Param_not_found>::value;
+    };
+    const bool kg = given(get_parameter(np, MSC::internal_np::target_kg_error));
+    const bool absolute = given(get_parameter(np, MSC::internal_np::max_vertex_error));
+    const bool relative = given(get_parameter(np, MSC::internal_np::relative_max_vertex_error));
+    const bool rate = given(get_parameter(np, MSC::internal_np::target_bpvf));
+    if(int(kg) + int(absolute) + int(relative) + int(rate) > 1)
+      throw MSC::Invalid_input_error("Mesh_sequence_encoder: target_bpvf, target_kg_error, max_vertex_error and "
+                                     "relative_max_vertex_error are exclusive: give one");
+    if(!(kg || absolute || relative)) return;
+    if(kg) set_target_kg_error(double(choose_parameter(get_parameter(np, MSC::internal_np::target_kg_error), 0.0)));
+    else if(absolute) set_max_vertex_error(double(choose_parameter(get_parameter(np, MSC::internal_np::max_vertex_error), 0.0)));
+    else
+      set_relative_max_vertex_error(
+        double(choose_parameter(get_parameter(np, MSC::internal_np::relative_max_vertex_error), 0.0)));
+  }
+
+  static double positive_target(double x, const char* name)
+  {
+    if(!std::isfinite(x) || !(x > 0))
+      throw Mesh_sequence_compression::Invalid_input_error(std::string("Mesh_sequence_encoder: ") + name
+                                                           + " must be a positive number, got " + std::to_string(x));
+    return x;
+  }
+  void check_not_lossless() const
+  {
+    if(settings_.lossless)
+      throw Mesh_sequence_compression::Invalid_input_error("Mesh_sequence_encoder: a quality target and lossless are "
+                                                           "exclusive (a lossless stream has no error)");
+  }
+
   Statistics encode_checked(const Mesh_sequence_compression::Mesh_sequence& seq, std::ostream& os) const
   {
     namespace MSC = Mesh_sequence_compression;
     MSC::internal::check_sequence_for_encoding(seq, "Mesh_sequence_encoder");
     if(settings_.lossless) MSC::internal::check_float32_for_lossless(seq, "Mesh_sequence_encoder");
+    MSC::internal::Encoder_settings settings = settings_;
+    if(relative_max_vertex_error_ > 0) {
+      settings.max_vertex_error = relative_max_vertex_error_ * MSC::bounding_box_diagonal(seq, 0);
+      if(!(settings.max_vertex_error > 0))
+        throw MSC::Invalid_input_error("Mesh_sequence_encoder: relative_max_vertex_error needs a frame 0 that is not a "
+                                       "single point (its bounding-box diagonal is zero); give max_vertex_error");
+    }
     Statistics stats;
     MSC::internal::Stage_clock clock(stats);
     std::vector<std::uint32_t> clusters = clusters_;
@@ -412,19 +518,21 @@ private:
     clock.lap("segmentation");
     // With a trajectory basis, the motion model may not pay for its clusters: unless the caller
     // set their number, one cluster (a global affine motion) is tried too, and the stream with
-    // the smaller squared error at the target rate is kept.
-    const bool try_one_cluster = choose_cluster_count_ && K > 1 && settings_.trajectory_basis && !settings_.lossless;
+    // the smaller squared error at the target rate (with a quality target: the smaller stream)
+    // is kept.
+    const bool try_one_cluster = choose_cluster_count_ && K > 1 && settings.trajectory_basis && !settings.lossless;
+    const bool quality = settings.target != MSC::Encoding_target_kind::rate;
     // The trial runs beside the main encoding when there are threads for both (the streams do
     // not depend on the thread counts); it reports no progress.
-    MSC::internal::Encoder_settings main_settings = settings_, trial_settings = settings_;
+    MSC::internal::Encoder_settings main_settings = settings, trial_settings = settings;
     trial_settings.progress = nullptr;
-    const bool beside = try_one_cluster && settings_.threads >= 2;
+    const bool beside = try_one_cluster && settings.threads >= 2;
     if(beside) {
-      trial_settings.threads = settings_.threads / 2;
-      main_settings.threads = settings_.threads - trial_settings.threads;
+      trial_settings.threads = settings.threads / 2;
+      main_settings.threads = settings.threads - trial_settings.threads;
     }
     // The input in the coding axes (the motion's principal axes), one copy for both encodings.
-    const bool rotate = MSC::internal::uses_principal_axes(settings_);
+    const bool rotate = MSC::internal::uses_principal_axes(settings);
     MSC::internal::Principal_axes axes;
     MSC::Mesh_sequence rotated;
     if(rotate) {
@@ -441,7 +549,7 @@ private:
       try {
         MSC::internal::Stage_clock single_clock(single);
         one = MSC::internal::encode_sequence(coded, std::vector<std::uint32_t>(seq.number_of_vertices(), 0), 1,
-                                             trial_settings, single, single_clock, coding_axes);
+                                             trial_settings, single, single_clock, coding_axes, seq);
         set_rates_and_errors(seq, one, single);
       } catch(...) {
         trial_error = std::current_exception();
@@ -452,7 +560,7 @@ private:
     MSC::internal::Encoded_sequence encoded;
     std::exception_ptr main_error;
     try {
-      encoded = MSC::internal::encode_sequence(coded, clusters, K, main_settings, stats, clock, coding_axes);
+      encoded = MSC::internal::encode_sequence(coded, clusters, K, main_settings, stats, clock, coding_axes, seq);
       set_rates_and_errors(seq, encoded, stats);
     } catch(...) {
       main_error = std::current_exception();
@@ -467,7 +575,11 @@ private:
       };
       if(main_error && (!below_minimum(main_error) || trial_error)) std::rethrow_exception(main_error);
       if(trial_error && !below_minimum(trial_error)) std::rethrow_exception(trial_error);
-      if(!trial_error && (main_error || single.rmse < stats.rmse)) {
+      const bool trial_better =
+        !trial_error && !one.bound_unreachable
+        && (main_error || encoded.bound_unreachable
+            || (quality ? one.bytes.size() < encoded.bytes.size() : single.rmse < stats.rmse));
+      if(trial_better) {
         const double minimum = main_error ? single.minimum_bpvf : (std::min)(stats.minimum_bpvf, single.minimum_bpvf);
         single.seconds = std::move(stats.seconds);
         stats = std::move(single);
@@ -480,7 +592,26 @@ private:
     } else if(main_error) {
       std::rethrow_exception(main_error);
     }
-    if(settings_.progress) settings_.progress("done", 1);
+    if(encoded.bound_unreachable) { // the bound is below what the lossy coder can keep: the lossless coder keeps any
+      try {
+        MSC::internal::check_float32_for_lossless(seq, "Mesh_sequence_encoder");
+      } catch(const MSC::Invalid_input_error& e) {
+        throw MSC::Invalid_input_error("Mesh_sequence_encoder: the max_vertex_error bound of "
+                                       + MSC::internal::format_rate(settings.max_vertex_error)
+                                       + " is below what the lossy coder can keep, and the lossless coder needs float32 "
+                                         "coordinates: " + e.what());
+      }
+      MSC::internal::Encoder_settings lossless_settings = settings;
+      lossless_settings.lossless = true;
+      Statistics exact;
+      exact.seconds = std::move(stats.seconds);
+      stats = std::move(exact);
+      encoded = MSC::internal::encode_sequence(seq, clusters, K, lossless_settings, stats, clock, nullptr, seq);
+      set_rates_and_errors(seq, encoded, stats);
+      stats.lossless_fallback = true;
+      clock.lap("lossless_fallback");
+    }
+    if(settings.progress) settings.progress("done", 1);
     os.write(reinterpret_cast<const char*>(encoded.bytes.data()), std::streamsize(encoded.bytes.size()));
     if(!os) throw MSC::IO_error("Mesh_sequence_encoder: writing the stream failed");
     clock.stop();
@@ -497,12 +628,16 @@ private:
     stats.bpvf = MSC::bpvf(total_bits, V, F);
     stats.bpvf_without_frame0 = MSC::bpvf_without_frame0(total_bits, 8 * std::uint64_t(encoded.reference_bytes), V, F);
     stats.reference_bits_per_vertex = 8.0 * double(encoded.reference_bytes) / double(V);
+    if(stats.target.kind == MSC::Encoding_target_kind::rate) stats.target.achieved = stats.bpvf;
+    if(encoded.bound_unreachable) return; // no stream: the caller falls back to the lossless coder
     if(encoded.reconstruction.number_of_frames() == 0) { // lossless
       stats.minimum_bpvf = stats.bpvf;
       stats.kg_error = 0;
       stats.rmse = 0;
+      stats.max_vertex_error = 0;
       return;
     }
+    stats.max_vertex_error = MSC::internal::max_vertex_error_as_decoded(seq, encoded.reconstruction);
     try {
       stats.kg_error = MSC::kg_error(seq, encoded.reconstruction);
     } catch(const MSC::Invalid_input_error&) {
@@ -517,6 +652,7 @@ private:
   std::function<std::vector<std::uint32_t>(const Mesh_sequence_compression::Mesh_sequence&)> segment_;
   bool choose_cluster_count_ = false; // the default segmentation, its number of clusters not given
   Mesh_sequence_compression::internal::Encoder_settings settings_;
+  double relative_max_vertex_error_ = 0; // the bound as a fraction of frame 0's diagonal, resolved at encode()
 };
 
 } // namespace CGAL

@@ -1227,6 +1227,213 @@ MSC_TEST_CASE("no connectivity: a small mesh of two components and an isolated v
   }
 }
 
+// Quality targets (issue 18). The largest distance between a vertex of `decoded` and of
+// `original`, the decoded coordinates taken as they are and rounded to float32 (the larger),
+// computed here from the decoded frames, independently of the encoder.
+double measured_max_error(const MSC::Mesh_sequence& original, const MSC::Mesh_sequence& decoded)
+{
+  double worst = 0;
+  for(std::size_t i = 0; i < original.coordinates().size(); i += 3) {
+    double d = 0, f = 0;
+    for(std::size_t k = 0; k < 3; ++k) {
+      const double a = original.coordinates()[i + k], b = decoded.coordinates()[i + k];
+      d += (a - b) * (a - b);
+      f += (a - double(static_cast<float>(b))) * (a - double(static_cast<float>(b)));
+    }
+    worst = std::max(worst, std::sqrt(std::max(d, f)));
+  }
+  return worst;
+}
+
+// Encodes `seq` within `bound` (mesh units), with the octant clusters or the default
+// segmentation; checks the bound on the whole decode, on frame ranges and single frames, and
+// that the encoder's and the stream's figures are the decoded ones.
+void check_max_error_kept(const std::string& what, const MSC::Mesh_sequence& seq, double bound, bool default_segmentation)
+{
+  const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
+  const std::vector<std::size_t> clusters = octant_clusters(seq);
+  std::ostringstream os;
+  MSC::Mesh_sequence_encoding_statistics s;
+  if(default_segmentation) {
+    CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(sm, MSC::parameters::max_vertex_error(bound));
+    s = encoder.encode(seq, os);
+  } else {
+    CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+      sm, MSC::parameters::max_vertex_error(bound).vertex_cluster_map(CGAL::make_property_map(clusters)));
+    s = encoder.encode(seq, os);
+  }
+  const CGAL::Mesh_sequence_decoder decoder(to_bytes(os.str()));
+  const MSC::Mesh_sequence all = decoder.decode();
+  const double measured = measured_max_error(seq, all);
+  std::cout << "  " << what << ": bound " << bound << ", measured " << measured << " (" << measured / bound << " of it), "
+            << s.bpvf << " bpvf" << (s.lossless_fallback ? ", lossless" : "") << std::endl;
+  MSC_CHECK(measured <= bound);
+  MSC_CHECK(s.max_vertex_error == measured);
+  MSC_CHECK(s.target.kind == MSC::Encoding_target_kind::max_vertex_error && s.target.target == bound);
+  const MSC::Encoding_target stored = decoder.encoding_target();
+  MSC_CHECK(stored.kind == MSC::Encoding_target_kind::max_vertex_error);
+  MSC_CHECK(stored.target == bound && stored.achieved == measured);
+  MSC_CHECK(decoder.format_version() == 5 && decoder.target_bpvf() == 0);
+  const std::size_t F = seq.number_of_frames(), V = seq.number_of_vertices();
+  for(std::size_t first : {std::size_t(0), std::size_t(1), F / 3, F - 2})
+    for(std::size_t last : {first + 1, std::min(F, first + 5)}) {
+      const MSC::Mesh_sequence part = decoder.decode_frames(first, last);
+      MSC::Mesh_sequence original(V, seq.triangles());
+      for(std::size_t f = first; f < last; ++f) original.append_frame(seq.frame(f));
+      MSC_CHECK(measured_max_error(original, part) <= bound);
+    }
+}
+
+// `seq` with frames edited by `edit(frame index, xyz)`.
+template <typename Edit>
+MSC::Mesh_sequence edited(const MSC::Mesh_sequence& seq, const Edit& edit)
+{
+  MSC::Mesh_sequence out(seq.number_of_vertices(), seq.triangles());
+  std::vector<double> xyz(3 * seq.number_of_vertices());
+  for(std::size_t f = 0; f < seq.number_of_frames(); ++f) {
+    std::copy(seq.frame(f), seq.frame(f) + xyz.size(), xyz.begin());
+    edit(f, xyz);
+    for(double& c : xyz) c = double(static_cast<float>(c)); // as a PC2 file holds them
+    out.append_frame(static_cast<const double*>(xyz.data()));
+  }
+  return out;
+}
+
+MSC_TEST_CASE("quality targets: max_vertex_error holds for every vertex of every frame, whatever the motion")
+{
+  const MSC::Mesh_sequence base = to_float32(sample());
+  const double diagonal = MSC::bounding_box_diagonal(base, 0);
+  const std::size_t V = base.number_of_vertices();
+  const MSC::Mesh_sequence outlier = edited(base, [&](std::size_t f, std::vector<double>& x) {
+    if(f == 10) x[3 * 17] += 100 * diagonal;
+  });
+  const MSC::Mesh_sequence jump = edited(base, [&](std::size_t f, std::vector<double>& x) {
+    if(f >= 20) for(std::size_t i = 0; i < x.size(); i += 3) x[i + 1] += 5 * diagonal;
+  });
+  const MSC::Mesh_sequence collapsed = edited(base, [&](std::size_t f, std::vector<double>& x) {
+    if(f == 15) for(std::size_t i = 0; i < x.size(); ++i) x[i] = x[i % 3];
+  });
+  const MSC::Mesh_sequence far_away = edited(base, [&](std::size_t, std::vector<double>& x) {
+    for(double& c : x) c += 1e4 * diagonal;
+  });
+  const MSC::Mesh_sequence from_zero = edited(base, [&](std::size_t f, std::vector<double>& x) {
+    for(double& c : x) c *= double(f) / double(base.number_of_frames() - 1); // frame 0 is one point
+  });
+  for(double fraction : {1e-2, 1e-3, 1e-4}) {
+    const double bound = fraction * diagonal;
+    const std::string at = " at " + std::to_string(fraction) + " of the diagonal";
+    check_max_error_kept("sample" + at, base, bound, false);
+    check_max_error_kept("one outlier vertex" + at, outlier, bound, false);
+    check_max_error_kept("a sudden jump" + at, jump, bound, false);
+    check_max_error_kept("a frame collapsed to a point" + at, collapsed, bound, false);
+    check_max_error_kept("1e4 diagonals from the origin" + at, far_away, bound, false);
+    check_max_error_kept("scaled from zero" + at, from_zero, bound, false);
+  }
+  check_max_error_kept("sample, default segmentation, at 1e-3", base, 1e-3 * diagonal, true);
+  // the relative form is the same bound
+  const Surface_mesh sm = mesh_of<Surface_mesh>(base);
+  const std::vector<std::size_t> clusters = octant_clusters(base);
+  std::ostringstream absolute, relative;
+  CGAL::Mesh_sequence_encoder<Surface_mesh>(
+    sm, MSC::parameters::max_vertex_error(1e-3 * diagonal).vertex_cluster_map(CGAL::make_property_map(clusters)))
+    .encode(base, absolute);
+  CGAL::Mesh_sequence_encoder<Surface_mesh>(
+    sm, MSC::parameters::relative_max_vertex_error(1e-3).vertex_cluster_map(CGAL::make_property_map(clusters)))
+    .encode(base, relative);
+  MSC_CHECK(absolute.str() == relative.str());
+  (void)V;
+}
+
+MSC_TEST_CASE("quality targets: a bound below the float32 precision is met by the lossless coder, or refused for doubles")
+{
+  const MSC::Mesh_sequence base = to_float32(sample());
+  const double diagonal = MSC::bounding_box_diagonal(base, 0);
+  const Surface_mesh sm = mesh_of<Surface_mesh>(base);
+  CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(sm, MSC::parameters::relative_max_vertex_error(1e-12));
+  std::ostringstream os;
+  const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(base, os);
+  MSC_CHECK(s.lossless_fallback && s.max_vertex_error == 0);
+  const CGAL::Mesh_sequence_decoder decoder(to_bytes(os.str()));
+  MSC_CHECK(decoder.lossless() && decoder.format_version() == 5);
+  MSC_CHECK(decoder.encoding_target().kind == MSC::Encoding_target_kind::max_vertex_error);
+  MSC_CHECK(decoder.encoding_target().achieved == 0);
+  MSC_CHECK(same_float32_bits(decoder.decode(), base));
+  std::ostringstream refused;
+  MSC_CHECK_THROWS(CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, MSC::parameters::max_vertex_error(1e-12 * diagonal))
+                     .encode(sample(), refused), // doubles: no lossless coder for them
+                   MSC::Invalid_input_error, "max_vertex_error");
+}
+
+MSC_TEST_CASE("quality targets: target_kg_error lands in [0.97, 1] x the target, never above")
+{
+  const MSC::Mesh_sequence& seq = sample();
+  const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
+  const std::vector<std::size_t> clusters = octant_clusters(seq);
+  for(double target : {2.0, 0.5, 0.1, 0.03}) {
+    CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+      sm, MSC::parameters::target_kg_error(target).vertex_cluster_map(CGAL::make_property_map(clusters)));
+    std::ostringstream os;
+    const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(seq, os);
+    const CGAL::Mesh_sequence_decoder decoder(to_bytes(os.str()));
+    const double kg = MSC::kg_error(seq, decoder.decode());
+    std::cout << "  KG target " << target << " %: " << kg << " % (" << kg / target << " of it), " << s.bpvf << " bpvf"
+              << std::endl;
+    MSC_CHECK(kg <= target && kg >= 0.97 * target);
+    MSC_CHECK(s.kg_error == kg && s.target.achieved == kg && s.target_bpvf == 0);
+    MSC_CHECK(decoder.encoding_target().kind == MSC::Encoding_target_kind::kg_error);
+    MSC_CHECK(decoder.encoding_target().target == target && decoder.encoding_target().achieved == kg);
+  }
+}
+
+MSC_TEST_CASE("quality targets: exclusive or invalid targets are refused; setters replace the target; version 4 refuses the section")
+{
+  const MSC::Mesh_sequence& seq = sample();
+  const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
+  typedef CGAL::Mesh_sequence_encoder<Surface_mesh> Encoder;
+  MSC_CHECK_THROWS(Encoder(sm, MSC::parameters::target_bpvf(2.0).target_kg_error(0.5)), MSC::Invalid_input_error, "exclusive");
+  MSC_CHECK_THROWS(Encoder(sm, MSC::parameters::max_vertex_error(0.1).relative_max_vertex_error(0.1)),
+                   MSC::Invalid_input_error, "exclusive");
+  MSC_CHECK_THROWS(Encoder(sm, MSC::parameters::lossless(true).target_kg_error(0.5)), MSC::Invalid_input_error, "lossless");
+  for(double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    MSC_CHECK_THROWS(Encoder(sm, MSC::parameters::target_kg_error(bad)), MSC::Invalid_input_error, "target_kg_error");
+    MSC_CHECK_THROWS(Encoder(sm, MSC::parameters::max_vertex_error(bad)), MSC::Invalid_input_error, "max_vertex_error");
+    MSC_CHECK_THROWS(Encoder(sm, MSC::parameters::relative_max_vertex_error(bad)), MSC::Invalid_input_error,
+                     "relative_max_vertex_error");
+  }
+  Encoder encoder(sm, MSC::parameters::vertex_cluster_map(CGAL::make_property_map(octant_clusters(seq))));
+  encoder.set_target_kg_error(0.5);
+  MSC_CHECK(encoder.target_kind() == MSC::Encoding_target_kind::kg_error);
+  encoder.set_target_bpvf(3.0);
+  MSC_CHECK(encoder.target_kind() == MSC::Encoding_target_kind::rate);
+  std::ostringstream rate_stream;
+  const MSC::Mesh_sequence_encoding_statistics s = encoder.encode(seq, rate_stream);
+  MSC_CHECK(s.target.kind == MSC::Encoding_target_kind::rate && s.target.achieved == s.bpvf);
+  const CGAL::Mesh_sequence_decoder rate_decoder(to_bytes(rate_stream.str()));
+  MSC_CHECK(rate_decoder.format_version() == 4 && rate_decoder.encoding_target().kind == MSC::Encoding_target_kind::rate);
+  encoder.set_max_vertex_error(1e-3);
+  MSC_CHECK(encoder.target_kind() == MSC::Encoding_target_kind::max_vertex_error);
+  std::ostringstream bounded;
+  encoder.encode(seq, bounded);
+  // the quality_target section in a version 4 stream is refused, even with every CRC right
+  std::vector<std::uint8_t> bytes = to_bytes(bounded.str());
+  bytes[4] = 4; // the version, little endian after the magic
+  bytes[5] = 0;
+  MSC_REQUIRE(msc_test::fix_stream_crcs(bytes));
+  MSC_CHECK_THROWS(CGAL::Mesh_sequence_decoder{bytes}, MSC::Corrupted_stream_error, "quality target");
+  // an unknown kind of target is refused when the section is read
+  std::vector<std::uint8_t> forged = to_bytes(bounded.str());
+  const CGAL::Mesh_sequence_decoder good(forged);
+  std::size_t at = 0;
+  for(const CGAL::Mesh_sequence_decoder::Section& section : good.sections()) {
+    if(section.name == "quality_target") break;
+    at += section.bytes;
+  }
+  forged[at] = 7;
+  MSC_REQUIRE(msc_test::fix_stream_crcs(forged));
+  const CGAL::Mesh_sequence_decoder forged_decoder(forged);
+  MSC_CHECK_THROWS(forged_decoder.encoding_target(), MSC::Corrupted_stream_error, "unknown kind");
+}
+
 MSC_TEST_CASE("data/rate control and round trips on the shared sequences, 2 to 12 bpvf")
 {
   const std::filesystem::path dir = msc_test::require_data_dir();
@@ -1301,6 +1508,34 @@ MSC_TEST_CASE("data/invariance: cow and horse_gallop in units 1e-6 and 1e6, offs
     Surface_mesh sm;
     if(!read_shared_sequence(dir, name, seq, sm)) continue;
     check_codec_invariance(name, seq, {2.0, 5.0}, 0, {-6, 6}, {1e4}, false);
+  }
+}
+
+MSC_TEST_CASE("data/quality targets: the shared sequences within 1e-3 and 1e-4 of the diagonal, and at KG 0.3 %")
+{
+  const std::filesystem::path dir = msc_test::require_data_dir();
+  for(const std::string name : {"cow", "dance", "chicken_crossing", "horse_gallop", "samba"}) {
+    MSC::Mesh_sequence seq;
+    Surface_mesh sm;
+    if(!read_shared_sequence(dir, name, seq, sm)) continue;
+    const double diagonal = MSC::bounding_box_diagonal(seq, 0);
+    for(double fraction : {1e-3, 1e-4}) {
+      std::ostringstream os;
+      const MSC::Mesh_sequence_encoding_statistics s =
+        CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, MSC::parameters::relative_max_vertex_error(fraction)).encode(seq, os);
+      const MSC::Mesh_sequence decoded = CGAL::Mesh_sequence_decoder(to_bytes(os.str())).decode();
+      const double measured = measured_max_error(seq, decoded);
+      std::cout << "  " << name << " within " << fraction << " of the diagonal: " << s.bpvf << " bpvf, max error "
+                << measured / diagonal << " of the diagonal, KG " << s.kg_error << " %" << std::endl;
+      MSC_CHECK(measured <= fraction * diagonal);
+      MSC_CHECK(s.max_vertex_error == measured);
+    }
+    std::ostringstream os;
+    const MSC::Mesh_sequence_encoding_statistics s =
+      CGAL::Mesh_sequence_encoder<Surface_mesh>(sm, MSC::parameters::target_kg_error(0.3)).encode(seq, os);
+    const double kg = MSC::kg_error(seq, CGAL::Mesh_sequence_decoder(to_bytes(os.str())).decode());
+    std::cout << "  " << name << " at KG 0.3 %: " << s.bpvf << " bpvf, KG " << kg << " %" << std::endl;
+    MSC_CHECK(kg <= 0.3 && kg >= 0.97 * 0.3);
   }
 }
 

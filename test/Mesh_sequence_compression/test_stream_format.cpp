@@ -13,6 +13,7 @@
 #include <CGAL/Mesh_sequence_compression/internal/residual_coding/trajectory_basis.h>
 #include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/principal_axes.h>
+#include <CGAL/Mesh_sequence_compression/internal/stream_format/quality_target.h>
 
 #include <array>
 #include <cstdint>
@@ -326,7 +327,7 @@ MSC_TEST_CASE("container/wrong_magic_and_version")
   MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "bad magic number");
   b = s.bytes;
   b[4] = MI::stream_format_version + 1;
-  MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "unsupported format version 5");
+  MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "unsupported format version 6");
   b[4] = 1;
   MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "unsupported format version 1");
   b = s.bytes;
@@ -365,6 +366,34 @@ MSC_TEST_CASE("container/versions_and_the_residual_basis_section")
   t.header.format_version = 4;
   MSC_CHECK(read(MI::write_stream(t.header, pa)).find(MI::principal_axes_section) != nullptr);
   MSC_CHECK(std::string(MI::section_name(MI::principal_axes_section)) == "principal_axes");
+  // A quality target is read from version 5 on, lossless streams included (a bound met by the
+  // lossless coder); it must be covered by its CRC, and reads back as written.
+  Test_stream u = s;
+  MI::Section_entry qe;
+  qe.id = MI::quality_target_section;
+  u.header.sections.push_back(qe);
+  const MSC::Encoding_target target{MSC::Encoding_target_kind::max_vertex_error, 0.25, 0.125};
+  const MI::Section_payload quality = MI::write_quality_target_section(target);
+  std::vector<const MI::Section_payload*> pq = p;
+  pq.push_back(&quality);
+  u.header.format_version = 4;
+  MSC_CHECK_THROWS(read(MI::write_stream(u.header, pq)), MSC::Corrupted_stream_error, "quality target in a stream of version 4");
+  u.header.format_version = 5;
+  MSC_CHECK(read(MI::write_stream(u.header, pq)).find(MI::quality_target_section) != nullptr);
+  MSC_CHECK(std::string(MI::section_name(MI::quality_target_section)) == "quality_target");
+  const MSC::Encoding_target back = MI::read_quality_target_section(quality.bytes.data(), quality.bytes.size());
+  MSC_CHECK(back.kind == target.kind && back.target == 0.25 && back.achieved == 0.125);
+  std::vector<std::uint8_t> bad = quality.bytes;
+  bad[0] = 0; // a rate is never stored
+  MSC_CHECK_THROWS(MI::read_quality_target_section(bad.data(), bad.size()), MSC::Corrupted_stream_error, "unknown kind");
+  bad = quality.bytes;
+  bad.push_back(0);
+  MSC_CHECK_THROWS(MI::read_quality_target_section(bad.data(), bad.size()), MSC::Corrupted_stream_error, "bytes after");
+  MSC_CHECK_THROWS(MI::read_quality_target_section(quality.bytes.data(), 9), MSC::Corrupted_stream_error, "quality_target");
+  const MI::Section_payload negative =
+    MI::write_quality_target_section(MSC::Encoding_target{MSC::Encoding_target_kind::kg_error, 0.5, -1});
+  MSC_CHECK_THROWS(MI::read_quality_target_section(negative.bytes.data(), negative.bytes.size()),
+                   MSC::Corrupted_stream_error, "not a finite");
   s.header.residual_coder = MI::lossless_float_residual_coder;
   s.header.flags = MI::lossless_stream_flag;
   MSC_CHECK_THROWS(read(MI::write_stream(s.header, p)), MSC::Corrupted_stream_error, "lossless stream");

@@ -1,9 +1,11 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// mesh_sequence_codec encode --mesh REF --frames A.pc2 [A2.pc2 ...] -o OUT (--bpvf R | --lossless) [--clusters K]
+// mesh_sequence_codec encode --mesh REF --frames A.pc2 [A2.pc2 ...] -o OUT
+//                            (--bpvf R | --kg P | --max-error E [--relative] | --lossless) [--clusters K]
 //                            [--threads N] [--no-connectivity] [--json]
-// Compresses a sequence at a target rate, or losslessly (float32 coordinates bit for bit);
+// Compresses a sequence at a target rate, to a KG error, within a guaranteed maximum vertex
+// error, or losslessly (float32 coordinates bit for bit);
 // --no-connectivity leaves the connectivity out, for a receiver that has the mesh
 // (decode --reference-mesh).
 
@@ -29,13 +31,14 @@ namespace mesh_sequence_codec {
 inline int run_encode(int argc, char** argv)
 {
   typedef CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3> Mesh;
-  CLI::App app("Compresses an animated mesh at a target rate", "mesh_sequence_codec encode");
+  CLI::App app("Compresses an animated mesh at a target rate, to a KG error or within a maximum vertex error",
+               "mesh_sequence_codec encode");
   std::string mesh, output;
   std::vector<std::string> frames;
-  double rate = 0;
+  double rate = 0, kg = 0, max_error = 0;
   unsigned clusters = 30, reference_bits = 12, side_bits = 12;
   unsigned threads = MSC::internal::default_number_of_threads();
-  bool as_json = false, lossless = false, paper_scheme = false, no_connectivity = false, input_axes = false;
+  bool as_json = false, lossless = false, relative = false, paper_scheme = false, no_connectivity = false, input_axes = false;
   app.add_option("--mesh", mesh, "reference mesh (OBJ/OFF/PLY): connectivity and vertex order")->required();
   app.add_option("--frames", frames, "the frames, frame 0 first: PC2 caches (concatenated) or one mesh file per frame")
     ->required();
@@ -44,7 +47,17 @@ inline int run_encode(int argc, char** argv)
   CLI::Option* lossless_option =
     app.add_flag("--lossless", lossless, "lossless: the decoded frames are the input's float32 coordinates bit for bit "
                                          "(no rate target)");
-  bpvf_option->excludes(lossless_option);
+  CLI::Option* kg_option =
+    app.add_option("--kg", kg, "target KG error in percent: the decoded KG error lies in [0.97, 1] x P, never above");
+  CLI::Option* max_error_option = app.add_option(
+    "--max-error", max_error, "guaranteed bound on every decoded vertex's distance to the input, in mesh units "
+                              "(frame 0 included; the encoder checks what the decoder computes)");
+  CLI::Option* relative_option =
+    app.add_flag("--relative", relative, "--max-error is a fraction of the bounding-box diagonal of frame 0");
+  relative_option->needs(max_error_option);
+  for(CLI::Option* a : {bpvf_option, lossless_option, kg_option, max_error_option})
+    for(CLI::Option* b : {bpvf_option, lossless_option, kg_option, max_error_option})
+      if(a != b) a->excludes(b);
   app.add_flag("--paper-scheme", paper_scheme,
                "code the prediction errors frame by frame only, as the paper does (no trajectory basis, input axes)");
   app.add_flag("--input-axes", input_axes,
@@ -60,9 +73,10 @@ inline int run_encode(int argc, char** argv)
                "that already has the mesh: decode then needs --reference-mesh with that mesh");
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
-    if(!lossless && bpvf_option->count() == 0)
-      throw MSC::Invalid_input_error("one of --bpvf R or --lossless is required");
-    if(lossless) rate = 6; // recorded in the stream, unused
+    const bool quality = kg_option->count() > 0 || max_error_option->count() > 0;
+    if(!lossless && !quality && bpvf_option->count() == 0)
+      throw MSC::Invalid_input_error("one of --bpvf R, --kg P, --max-error E or --lossless is required");
+    if(lossless || quality) rate = 6; // recorded in a lossless stream, unused
     const Stopwatch clock;
     Mesh sm;
     MSC::IO::read_reference_mesh(mesh, sm);
@@ -76,8 +90,8 @@ inline int run_encode(int argc, char** argv)
         std::fflush(stderr);
       };
     // without --clusters the encoder chooses between the segmentation's 30 clusters and one
-    const auto np = MSC::parameters::target_bpvf(rate)
-            .reference_quantization_bits(reference_bits)
+    // the target is set after the construction: one parameter chain for all targets
+    const auto np = MSC::parameters::reference_quantization_bits(reference_bits)
             .side_information_quantization_bits(side_bits)
             .lossless(lossless)
             .trajectory_basis(!paper_scheme)
@@ -88,6 +102,12 @@ inline int run_encode(int argc, char** argv)
     CGAL::Mesh_sequence_encoder<Mesh> encoder = clusters_option->count() > 0
       ? CGAL::Mesh_sequence_encoder<Mesh>(sm, np.number_of_clusters(clusters))
       : CGAL::Mesh_sequence_encoder<Mesh>(sm, np);
+    encoder.set_target_bpvf(rate);
+    if(kg_option->count() > 0) encoder.set_target_kg_error(kg);
+    if(max_error_option->count() > 0) {
+      if(relative) encoder.set_relative_max_vertex_error(max_error);
+      else encoder.set_max_vertex_error(max_error);
+    }
     std::ostringstream os;
     MSC::Mesh_sequence_encoding_statistics s;
     try {
@@ -107,7 +127,14 @@ inline int run_encode(int argc, char** argv)
     out["bytes"] = s.bytes;
     out["lossless"] = lossless;
     out["connectivity"] = !no_connectivity;
-    out["target_bpvf"] = lossless ? json(nullptr) : json(s.target_bpvf);
+    out["target_bpvf"] = lossless || quality ? json(nullptr) : json(s.target_bpvf);
+    out["target"] = MSC::encoding_target_name(s.target.kind);
+    if(quality) {
+      out["target_value"] = s.target.target;
+      out["achieved"] = s.target.achieved;
+    }
+    out["max_vertex_error"] = s.max_vertex_error;
+    out["lossless_fallback"] = s.lossless_fallback;
     out["bpvf"] = s.bpvf;
     out["bpvf_without_frame0"] = s.bpvf_without_frame0;
     out["minimum_bpvf"] = s.minimum_bpvf;
@@ -130,9 +157,12 @@ inline int run_encode(int argc, char** argv)
     } else {
       std::cout << "wrote " << output << ": " << s.bytes << " bytes, " << s.bpvf << " bpvf (";
       if(lossless) std::cout << "lossless";
+      else if(kg_option->count() > 0) std::cout << "target KG " << s.target.target << " %";
+      else if(quality)
+        std::cout << "target max vertex error " << s.target.target << (s.lossless_fallback ? ", met losslessly" : "");
       else std::cout << "target " << s.target_bpvf;
       std::cout << "; " << s.bpvf_without_frame0 << " without frame 0" << (no_connectivity ? "; no connectivity" : "") << ")\n"
-                << "KG error " << s.kg_error << " %, RMSE " << s.rmse << ", " << s.number_of_clusters << " clusters, "
+                << "KG error " << s.kg_error << " %, RMSE " << s.rmse << ", max vertex error " << s.max_vertex_error << ", " << s.number_of_clusters << " clusters, "
                 << s.trajectory_basis_components << " basis trajectories\n"
                 << "sections:";
       for(const auto& p : s.section_bytes) std::cout << " " << p.first << " " << p.second;

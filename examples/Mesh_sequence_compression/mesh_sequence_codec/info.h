@@ -49,6 +49,12 @@ inline int run_info(int argc, char** argv)
     out["connectivity"] = d.has_connectivity();
     if(!d.has_connectivity()) out["connectivity_hash"] = hex_hash(d.connectivity_hash());
     out["target_bpvf"] = d.target_bpvf();
+    const MSC::Encoding_target target = d.encoding_target();
+    out["target"] = MSC::encoding_target_name(target.kind);
+    if(target.kind != MSC::Encoding_target_kind::rate) {
+      out["target_value"] = target.target;
+      out["achieved"] = target.achieved;
+    }
     out["bpvf"] = d.bpvf();
     json sections = json::object();
     for(const auto& s : d.sections()) sections[s.name] = s.bytes;
@@ -65,7 +71,12 @@ inline int run_info(int argc, char** argv)
                 << " (id " << d.residual_coder() << ")";
       if(d.has_trajectory_basis()) std::cout << "; trajectory basis";
       if(d.has_principal_axes()) std::cout << "; principal axes";
-      if(d.lossless()) std::cout << "; lossless\n";
+      if(d.lossless()) std::cout << "; lossless";
+      if(target.kind == MSC::Encoding_target_kind::kg_error)
+        std::cout << "; target KG error " << target.target << " %, achieved " << target.achieved << " %\n";
+      else if(target.kind == MSC::Encoding_target_kind::max_vertex_error)
+        std::cout << "; target max vertex error " << target.target << ", achieved " << target.achieved << "\n";
+      else if(d.lossless()) std::cout << "\n";
       else std::cout << "; target " << d.target_bpvf() << " bpvf\n";
       if(d.has_connectivity()) std::cout << "  connectivity: in the stream\n";
       else

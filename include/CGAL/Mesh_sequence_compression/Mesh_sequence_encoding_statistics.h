@@ -6,6 +6,8 @@
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_MESH_SEQUENCE_ENCODING_STATISTICS_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_MESH_SEQUENCE_ENCODING_STATISTICS_H
 
+#include <CGAL/Mesh_sequence_compression/encoding_target.h>
+
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -30,8 +32,11 @@ struct Mesh_sequence_encoding_statistics
   /// bytes per part of the stream, in stream order: `header`, `reference_mesh`, `key_vector`,
   /// `transforms`, `weights`, `residuals`
   std::vector<std::pair<std::string, std::size_t> > section_bytes;
-  /// the rate asked for, in bits per vertex per frame
+  /// the rate asked for, in bits per vertex per frame (0 when a quality target replaces it)
   double target_bpvf = 0;
+  /// the target the encoding met (a rate, a KG error or a maximum vertex error) and, for a
+  /// quality target, what the decoded sequence achieves (also stored in the stream)
+  Encoding_target target;
   /// every bit of the stream over `V F`
   double bpvf = 0;
   /// the bits of everything but the reference mesh section over `V (F - 1)`
@@ -44,6 +49,12 @@ struct Mesh_sequence_encoding_statistics
   double kg_error = 0;
   /// RMSE over all vertices and frames of the decoded sequence
   double rmse = 0;
+  /// the largest Euclidean distance between a decoded vertex and the input over all vertices and
+  /// frames, frame 0 included (decoded in double precision, or rounded to float32: the larger)
+  double max_vertex_error = 0;
+  /// `true` if a `max_vertex_error` target below what the lossy coder can keep was met by the
+  /// lossless coder
+  bool lossless_fallback = false;
   /// the quantizer steps of the x, y and z residual subbands
   double residual_steps[3] = {0, 0, 0};
   /// basis trajectories of the residual basis, summed over its groups of frames (0 without one)

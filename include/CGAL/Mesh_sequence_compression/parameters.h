@@ -51,6 +51,9 @@ CGAL_MSC_NAMED_PARAMETER_TAG(quantization_rounding)
 CGAL_MSC_NAMED_PARAMETER_TAG(trajectory_basis)
 CGAL_MSC_NAMED_PARAMETER_TAG(omit_connectivity)
 CGAL_MSC_NAMED_PARAMETER_TAG(principal_axes)
+CGAL_MSC_NAMED_PARAMETER_TAG(target_kg_error)
+CGAL_MSC_NAMED_PARAMETER_TAG(max_vertex_error)
+CGAL_MSC_NAMED_PARAMETER_TAG(relative_max_vertex_error)
 #undef CGAL_MSC_NAMED_PARAMETER_TAG
 
 // Our parameters, one a line: the member and free functions of each (its tag is NAME##_t above).
@@ -76,7 +79,10 @@ CGAL_MSC_NAMED_PARAMETER_TAG(principal_axes)
   X(quantization_rounding)                   \
   X(trajectory_basis)                        \
   X(omit_connectivity)                       \
-  X(principal_axes)
+  X(principal_axes)                          \
+  X(target_kg_error)                         \
+  X(max_vertex_error)                        \
+  X(relative_max_vertex_error)
 
 // The CGAL parameters the package reads, one a line (function name, CGAL tag type), so that
 // our chains continue after them.
@@ -178,6 +184,16 @@ template <typename K> unspecified_type reference_quantization_bits(const K& k);
 template <typename K> unspecified_type side_information_quantization_bits(const K& k);
 /// Target rate in bits per vertex per frame, counting every bit of the stream (a positive `double`).
 template <typename K> unspecified_type target_bpvf(const K& k);
+/// Target KG error in percent, replacing `target_bpvf`: the encoder chooses the rate so that the
+/// decoded sequence's KG error lies between 0.97 and 1 times it, never above (a positive `double`).
+template <typename K> unspecified_type target_kg_error(const K& k);
+/// Bound on the Euclidean distance between every decoded vertex of every frame (frame 0 included)
+/// and the input, in mesh units, replacing `target_bpvf`: a guarantee, checked by the encoder
+/// against what the decoder computes (a positive `double`).
+template <typename K> unspecified_type max_vertex_error(const K& k);
+/// The same bound as `max_vertex_error`, given as a fraction of the bounding-box diagonal of frame 0
+/// (a positive `double`).
+template <typename K> unspecified_type relative_max_vertex_error(const K& k);
 /// A readable vertex property map giving each vertex its cluster index in [0, K).
 template <typename K> unspecified_type vertex_cluster_map(const K& k);
 /// A callable `void(const char* stage, double fraction)` informed of the encoder's progress.

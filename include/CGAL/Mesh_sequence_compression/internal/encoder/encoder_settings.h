@@ -7,6 +7,8 @@
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_ENCODER_SETTINGS_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_ENCODER_SETTINGS_H
 
+#include <CGAL/Mesh_sequence_compression/encoding_target.h>
+
 #include <functional>
 
 namespace CGAL {
@@ -19,6 +21,12 @@ struct Encoder_settings
   unsigned reference_bits = 12;
   unsigned side_information_bits = 12;
   double target_bpvf = 6;
+  // a quality target replaces the rate target (target_kg_error, max_vertex_error): the kind,
+  // and its value (KG percent, or the bound in mesh units, resolved from the relative form
+  // by the encoder before encoding)
+  Encoding_target_kind target = Encoding_target_kind::rate;
+  double target_kg_error = 0;
+  double max_vertex_error = 0;
   unsigned threads = 1; // from number_of_threads, whose default parameters.h states
   double rounding = 0.4; // the default of quantization_rounding: a small dead zone (see quantize_residual)
   bool lossless = false;  // lossless float32 residual coder, every frame exact; no rate control

@@ -91,43 +91,48 @@ inline std::string format_rate(double x)
   return os.str();
 }
 
-/// Quantizes and codes `errors` so that the stream (`header` with the side sections and the
-/// residual section) lands in [0.98, 1.005] x the target size, aiming at 0.99 x.
-/// \throws Invalid_input_error if even zero residuals exceed the target.
-inline Quantized_residuals encode_residuals_at_rate(const Prediction_errors& errors, const Side_information& side,
-                                                    const Stream_header& header, const Encoder_settings& settings)
+/// The trials of one encoding's residuals, shared by the rate control and the quality targets
+/// (quality_targets.h): fit the basis for a coefficient step, quantize what it leaves, code.
+class Residual_trials
 {
-  const std::size_t V = side.model.V, F = side.model.F, coded = F - 1, n = 3 * V * coded;
-  const double target_bits = settings.target_bpvf * double(V) * double(F);
-  const double aim = 0.99 * target_bits, lo_ok = 0.98 * target_bits, hi_ok = 1.005 * target_bits;
-  const std::size_t frames_per_chunk = default_frames_per_chunk(V);
-  Quantized_residuals out;
-  out.values.resize(n);
-  std::size_t group_frames = 0;
-  const std::vector<Trajectory_components> components =
-    settings.trajectory_basis ? grouped_trajectory_components(errors.residual.data(), V, coded, group_frames)
-                              : std::vector<Trajectory_components>();
-  std::vector<double> left; // the errors the basis leaves
-  if(!components.empty()) left.resize(n);
-  // Fits the basis of every group for the coefficient step `step` (none if infinite).
-  auto fit_basis = [&](double step) {
-    out.basis.clear();
-    out.basis_components = 0;
+public:
+  Residual_trials(const Prediction_errors& errors, const Side_information& side, const Stream_header& header,
+                  const Encoder_settings& settings)
+    : errors_(errors), side_(side), header_(header), settings_(settings), V_(side.model.V), coded_(side.model.F - 1),
+      n_(3 * V_ * coded_), frames_per_chunk_(default_frames_per_chunk(V_))
+  {
+    out_.values.resize(n_);
+    if(settings.trajectory_basis)
+      components_ = grouped_trajectory_components(errors.residual.data(), V_, coded_, group_frames_);
+    if(!components_.empty()) left_.resize(n_);
+  }
+
+  bool has_basis() const { return !components_.empty(); }
+  std::size_t number_of_values() const { return n_; }
+
+  /// Fits the basis of every group for the coefficient step `step` (none if infinite); the
+  /// basis section is written only if `write_section` (the searches of the quality targets
+  /// need the values, not the bytes, until the end).
+  void fit_basis(double step, bool write_section = true)
+  {
+    if(components_.empty()) return;
+    out_.basis.clear();
+    out_.basis_components = 0;
     std::vector<std::vector<std::uint8_t> > groups;
-    for(const Trajectory_components& c : components) {
-      const Basis_group_levels q = quantize_trajectory_basis(c, step, settings.rounding);
-      groups.push_back(encode_basis_group(q, side.adjacency));
-      out.basis.push_back(dequantize_basis_group(q, V));
-      out.basis_components += q.components;
+    for(const Trajectory_components& c : components_) {
+      const Basis_group_levels q = quantize_trajectory_basis(c, step, settings_.rounding);
+      if(write_section) groups.push_back(encode_basis_group(q, side_.adjacency));
+      out_.basis.push_back(dequantize_basis_group(q, V_));
+      out_.basis_components += q.components;
       // What the basis leaves, by a matrix product: these values are only quantized, the
       // reconstruction (reconstruct_sequence) adds the basis with the decoder's function.
       const std::size_t n = c.frames, k = q.components;
       Eigen::MatrixXd left_of_group = c.trajectories;
       if(k > 0) {
-        const Basis_group& g = out.basis.back();
-        Eigen::MatrixXd C(static_cast<Eigen::Index>(V), static_cast<Eigen::Index>(k));
+        const Basis_group& g = out_.basis.back();
+        Eigen::MatrixXd C(static_cast<Eigen::Index>(V_), static_cast<Eigen::Index>(k));
         Eigen::MatrixXd B(static_cast<Eigen::Index>(3 * n), static_cast<Eigen::Index>(k));
-        for(std::size_t v = 0; v < V; ++v)
+        for(std::size_t v = 0; v < V_; ++v)
           for(std::size_t j = 0; j < k; ++j) C(Eigen::Index(v), Eigen::Index(j)) = g.coefficients[v * k + j];
         for(std::size_t t = 0; t < n; ++t)
           for(std::size_t a = 0; a < 3; ++a)
@@ -135,34 +140,82 @@ inline Quantized_residuals encode_residuals_at_rate(const Prediction_errors& err
         left_of_group.noalias() -= C * B.transpose();
       }
       for(std::size_t t = 0; t < n; ++t) {
-        double* r = left.data() + 3 * V * (c.first + t);
-        for(std::size_t v = 0; v < V; ++v)
+        double* r = left_.data() + 3 * V_ * (c.first + t);
+        for(std::size_t v = 0; v < V_; ++v)
           for(std::size_t a = 0; a < 3; ++a) r[3 * v + a] = left_of_group(Eigen::Index(v), Eigen::Index(a * n + t));
       }
     }
-    out.basis_group_frames = group_frames;
-    out.basis_section = write_basis_section(group_frames, groups);
-  };
-  const double* residual = components.empty() ? errors.residual.data() : left.data();
+    out_.basis_group_frames = group_frames_;
+    if(write_section) out_.basis_section = write_basis_section(group_frames_, groups);
+  }
+
+  /// The errors left to quantize (3 V per coded frame): those the basis leaves, or all of them.
+  const double* left() const { return components_.empty() ? errors_.residual.data() : left_.data(); }
+
+  /// Quantizes left() with `steps` and the settings' rounding; returns the squared error.
+  double quantize(const double steps[3])
+  {
+    for(int a = 0; a < 3; ++a) out_.steps[a] = steps[a];
+    const double inv[3] = {1 / steps[0], 1 / steps[1], 1 / steps[2]};
+    const double* r = left();
+    double d = 0;
+    for(std::size_t j = 0; j < n_; j += 3)
+      for(int a = 0; a < 3; ++a) {
+        const std::int32_t n = quantize_residual(r[j + a], inv[a], settings_.rounding);
+        out_.values[j + a] = n;
+        const double e = r[j + a] - double(n) * steps[a];
+        d += e * e;
+      }
+    return d;
+  }
+
+  /// Codes the values (set by quantize() or through values()); returns the stream's size in bits.
+  double code()
+  {
+    const auto coded = encode_residuals(side_.adjacency, out_.values.data(), V_, coded_, frames_per_chunk_, settings_.threads);
+    out_.section = write_residual_section(out_.steps, coded.first, frames_per_chunk_, coded.second);
+    ++out_.iterations;
+    return 8.0 * double(stream_size(header_, out_.payloads(side_)));
+  }
+
+  Quantized_residuals& result() { return out_; }
+
+private:
+  const Prediction_errors& errors_;
+  const Side_information& side_;
+  const Stream_header& header_;
+  const Encoder_settings& settings_;
+  std::size_t V_, coded_, n_, frames_per_chunk_;
+  std::size_t group_frames_ = 0;
+  std::vector<Trajectory_components> components_;
+  std::vector<double> left_; // the errors the basis leaves
+  Quantized_residuals out_;
+};
+
+/// Quantizes and codes `errors` so that the stream (`header` with the side sections and the
+/// residual section) lands in [0.98, 1.005] x the target size, aiming at 0.99 x.
+/// \throws Invalid_input_error if even zero residuals exceed the target.
+inline Quantized_residuals encode_residuals_at_rate(const Prediction_errors& errors, const Side_information& side,
+                                                    const Stream_header& header, const Encoder_settings& settings)
+{
+  const std::size_t V = side.model.V, F = side.model.F;
+  const double target_bits = settings.target_bpvf * double(V) * double(F);
+  const double aim = 0.99 * target_bits, lo_ok = 0.98 * target_bits, hi_ok = 1.005 * target_bits;
+  Residual_trials trials(errors, side, header, settings);
+  Quantized_residuals& out = trials.result();
   double last_x = std::numeric_limits<double>::quiet_NaN();
   std::array<double, 3> base{{1, 1, 1}};
   bool minimum_pass = true;
   // Codes the residuals with the steps base x 2^x; returns the stream's size in bits.
   auto evaluate = [&](double x) {
-    for(int a = 0; a < 3; ++a) out.steps[a] = base[a] * std::exp2(x);
-    const double inv[3] = {1 / out.steps[0], 1 / out.steps[1], 1 / out.steps[2]};
-    if(!components.empty()) // the minimum rate is that of no basis either
-      fit_basis(minimum_pass ? std::numeric_limits<double>::infinity()
-                             : std::cbrt(out.steps[0] * out.steps[1] * out.steps[2]));
-    for(std::size_t j = 0; j < n; j += 3)
-      for(int a = 0; a < 3; ++a) out.values[j + a] = quantize_residual(residual[j + a], inv[a], settings.rounding);
-    const auto coded_residuals = encode_residuals(side.adjacency, out.values.data(), V, coded, frames_per_chunk,
-                                                  settings.threads);
-    out.section = write_residual_section(out.steps, coded_residuals.first, frames_per_chunk, coded_residuals.second);
+    const double steps[3] = {base[0] * std::exp2(x), base[1] * std::exp2(x), base[2] * std::exp2(x)};
+    // the minimum rate is that of no basis either
+    trials.fit_basis(minimum_pass ? std::numeric_limits<double>::infinity() : std::cbrt(steps[0] * steps[1] * steps[2]));
+    trials.quantize(steps);
     last_x = x;
-    ++out.iterations;
+    const double bits = trials.code();
     settings.report("rate control", (std::min)(1.0, double(out.iterations) / 12.0));
-    return 8.0 * double(stream_size(header, out.payloads(side)));
+    return bits;
   };
 
   // Minimum rate: every residual quantized to zero.
@@ -179,16 +232,16 @@ inline Quantized_residuals encode_residuals_at_rate(const Prediction_errors& err
   if(errors.max_abs > 0 && minimum_bits < lo_ok) {
     const double budget = aim - minimum_bits;
     const double min_step = errors.max_abs * std::ldexp(1.0, -29); // keeps every quantized value in 32 bits
-    base = lagrangian_steps(errors.residual.data(), n / 3, budget, min_step, settings.rounding);
+    base = lagrangian_steps(errors.residual.data(), trials.number_of_values() / 3, budget, min_step, settings.rounding);
     const double min_base = (std::min)({base[0], base[1], base[2]});
     const double x_min = std::log2(min_step / min_base);
     const double x_max = std::log2(zero_step / min_base);
     int evaluations = 0;
     const double x = find_scale(evaluate, aim, lo_ok, hi_ok, (std::min)(0.0, x_min), (std::max)(0.0, x_max), 40, evaluations,
-                                !components.empty());
+                                trials.has_basis());
     if(!(x == last_x)) evaluate(x);
   }
-  return out;
+  return std::move(out);
 }
 
 /// The decoder's reconstruction of every frame, exactly.

@@ -71,56 +71,92 @@ inline Subband_curve subband_curve(const double* residuals, std::size_t count, s
   return c;
 }
 
+/// The curves of the three subbands (interleaved x y z in `residuals`, `count` values each)
+/// over a geometric grid of steps (4 per octave) around each subband's RMS, and the choice of
+/// a step per subband for a Lagrange multiplier.
+class Lagrangian_allocation
+{
+public:
+  Lagrangian_allocation(const double* residuals, std::size_t count, double min_step, double rounding)
+  {
+    std::array<double, 3> rms{{0, 0, 0}};
+    for(int a = 0; a < 3; ++a) {
+      double s = 0;
+      for(std::size_t i = 0; i < count; ++i) s += residuals[3 * i + a] * residuals[3 * i + a];
+      rms[a] = count ? std::sqrt(s / double(count)) : 0.0;
+      rms_all_ = (std::max)(rms_all_, rms[a]);
+    }
+    if(!(rms_all_ > 0)) return;
+    for(int a = 0; a < 3; ++a) {
+      const double base = rms[a] > 0 ? rms[a] : rms_all_;
+      std::vector<double> steps;
+      for(int j = 0; j <= 80; ++j) steps.push_back((std::max)(min_step, base * std::exp2(double(j) / 4.0 - 14.0)));
+      curve_[a] = subband_curve(residuals, count, 3, std::size_t(a), steps, rounding);
+    }
+  }
+
+  /// false when every residual is zero (any positive step then codes them)
+  bool any() const { return rms_all_ > 0; }
+
+  /// The steps minimising D + lambda R per subband, and their total rate and distortion.
+  std::array<double, 3> choose(double lambda, double& bits, double& distortion) const
+  {
+    std::array<double, 3> steps{{1, 1, 1}};
+    bits = distortion = 0;
+    for(int a = 0; a < 3; ++a) {
+      const Subband_curve& c = curve_[a];
+      std::size_t best = 0;
+      double best_cost = c.distortion[0] + lambda * c.bits[0];
+      for(std::size_t j = 1; j < c.step.size(); ++j) {
+        const double cost = c.distortion[j] + lambda * c.bits[j];
+        if(cost < best_cost) { best_cost = cost; best = j; }
+      }
+      steps[a] = c.step[best];
+      bits += c.bits[best];
+      distortion += c.distortion[best];
+    }
+    return steps;
+  }
+
+  /// The steps for the largest rate not above `budget_bits` (`distortion_budget` false), or
+  /// for the least rate whose distortion is not above `budget` (true), by bisection on the
+  /// natural log of lambda (the rate does not increase with lambda, the distortion does not
+  /// decrease).
+  std::array<double, 3> steps_for_budget(double budget, bool distortion_budget) const
+  {
+    double lo = -200, hi = 200, bits = 0, distortion = 0;
+    for(int it = 0; it < 80; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      choose(std::exp(mid), bits, distortion);
+      if(distortion_budget ? distortion <= budget : bits > budget) lo = mid;
+      else hi = mid;
+    }
+    return choose(std::exp(distortion_budget ? lo : hi), bits, distortion);
+  }
+
+private:
+  std::array<Subband_curve, 3> curve_;
+  double rms_all_ = 0;
+};
+
 /// Stage 1: steps of the three subbands (interleaved x y z in `residuals`, `count` values
 /// each) for a residual budget of `budget_bits`, by bisection on the Lagrange multiplier.
 inline std::array<double, 3> lagrangian_steps(const double* residuals, std::size_t count, double budget_bits,
                                               double min_step, double rounding)
 {
-  std::array<double, 3> out{{1, 1, 1}};
-  std::array<Subband_curve, 3> curve;
-  double rms_all = 0;
-  std::array<double, 3> rms{{0, 0, 0}};
-  for(int a = 0; a < 3; ++a) {
-    double s = 0;
-    for(std::size_t i = 0; i < count; ++i) s += residuals[3 * i + a] * residuals[3 * i + a];
-    rms[a] = count ? std::sqrt(s / double(count)) : 0.0;
-    rms_all = (std::max)(rms_all, rms[a]);
-  }
-  if(!(rms_all > 0)) {
-    out.fill((std::max)(min_step, 1e-300)); // all residuals zero: any positive step codes them
-    return out;
-  }
-  for(int a = 0; a < 3; ++a) {
-    const double base = rms[a] > 0 ? rms[a] : rms_all;
-    std::vector<double> steps;
-    for(int j = 0; j <= 80; ++j) steps.push_back((std::max)(min_step, base * std::exp2(double(j) / 4.0 - 14.0)));
-    curve[a] = subband_curve(residuals, count, 3, std::size_t(a), steps, rounding);
-  }
-  auto choose = [&](double lambda, std::array<std::size_t, 3>& pick) {
-    double bits = 0;
-    for(int a = 0; a < 3; ++a) {
-      std::size_t best = 0;
-      double best_cost = curve[a].distortion[0] + lambda * curve[a].bits[0];
-      for(std::size_t j = 1; j < curve[a].step.size(); ++j) {
-        const double c = curve[a].distortion[j] + lambda * curve[a].bits[j];
-        if(c < best_cost) { best_cost = c; best = j; }
-      }
-      pick[a] = best;
-      bits += curve[a].bits[best];
-    }
-    return bits;
-  };
-  // R(lambda) does not increase with lambda: the largest rate under the budget.
-  double lo = -200, hi = 200; // natural log of lambda
-  std::array<std::size_t, 3> pick{{0, 0, 0}};
-  for(int it = 0; it < 80; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    if(choose(std::exp(mid), pick) > budget_bits) lo = mid;
-    else hi = mid;
-  }
-  choose(std::exp(hi), pick);
-  for(int a = 0; a < 3; ++a) out[a] = curve[a].step[pick[a]];
-  return out;
+  const Lagrangian_allocation allocation(residuals, count, min_step, rounding);
+  if(!allocation.any()) return {{(std::max)(min_step, 1e-300), (std::max)(min_step, 1e-300), (std::max)(min_step, 1e-300)}};
+  return allocation.steps_for_budget(budget_bits, false);
+}
+
+/// The steps of stage 1 for a squared-error budget of `budget` instead (the KG target): the
+/// least rate whose estimated squared error is not above it.
+inline std::array<double, 3> lagrangian_steps_for_distortion(const double* residuals, std::size_t count, double budget,
+                                                             double min_step, double rounding)
+{
+  const Lagrangian_allocation allocation(residuals, count, min_step, rounding);
+  if(!allocation.any()) return {{(std::max)(min_step, 1e-300), (std::max)(min_step, 1e-300), (std::max)(min_step, 1e-300)}};
+  return allocation.steps_for_budget(budget, true);
 }
 
 /// Stage 2: finds x = log2(scale) in [x_min, x_max] such that `size(x)` (total bits,

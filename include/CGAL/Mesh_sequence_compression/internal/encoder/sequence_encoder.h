@@ -16,9 +16,11 @@
 #include <CGAL/Mesh_sequence_compression/internal/encoder/lossless_encoding.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/lossy_encoding.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/principal_axes_fitting.h>
+#include <CGAL/Mesh_sequence_compression/internal/encoder/quality_targets.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/side_information.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/stream_header.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/principal_axes.h>
+#include <CGAL/Mesh_sequence_compression/internal/stream_format/quality_target.h>
 
 #include <cstdint>
 #include <vector>
@@ -57,7 +59,10 @@ inline Stream_header make_stream_header(const Mesh_sequence& seq, std::size_t K,
                                    residuals_section};
   if(uses_trajectory_basis(settings)) ids.push_back(residual_basis_section);
   if(uses_principal_axes(settings)) ids.push_back(principal_axes_section);
-  header.format_version = uses_principal_axes(settings) ? 4 : uses_trajectory_basis(settings) ? 3 : 2;
+  const bool quality = settings.target != Encoding_target_kind::rate;
+  if(quality) ids.push_back(quality_target_section);
+  header.format_version = quality ? 5 : uses_principal_axes(settings) ? 4 : uses_trajectory_basis(settings) ? 3 : 2;
+  if(quality) header.target_bpvf = 0; // no rate was asked for
   for(std::uint8_t id : ids) {
     Section_entry e;
     e.id = id;
@@ -73,57 +78,122 @@ struct Encoded_sequence
   std::vector<std::uint8_t> bytes;
   std::size_t reference_bytes = 0; // of the reference mesh section
   Mesh_sequence reconstruction;    // empty for a lossless stream
+  bool bound_unreachable = false;  // max_vertex_error only: no lossy stream keeps the bound (no bytes)
 };
 
 /// Encodes `seq` with the key vector `cluster` (values in [0, K)); fills the sizes, steps and
 /// iterations of `stats` (the caller computes rates and errors from the result). When
 /// `uses_principal_axes(settings)`, `seq` is the input in the coding axes `axes` (see
-/// in_coding_axes()) and the reconstruction is returned in the input's axes.
+/// in_coding_axes()) and the reconstruction is returned in the input's axes; `input` is the
+/// input itself (in its axes), against which the quality targets are checked.
 inline Encoded_sequence encode_sequence(const Mesh_sequence& seq, const std::vector<std::uint32_t>& cluster,
-                                        std::size_t K, const Encoder_settings& settings,
+                                        std::size_t K, const Encoder_settings& given_settings,
                                         Mesh_sequence_encoding_statistics& stats, Stage_clock& clock,
-                                        const Principal_axes* axes = nullptr)
+                                        const Principal_axes* axes, const Mesh_sequence& input)
 {
-  CGAL_precondition((axes != nullptr) == uses_principal_axes(settings));
+  CGAL_precondition((axes != nullptr) == uses_principal_axes(given_settings));
   stats.number_of_vertices = seq.number_of_vertices();
   stats.number_of_frames = seq.number_of_frames();
   stats.number_of_clusters = K;
-  stats.target_bpvf = settings.target_bpvf;
-
-  Side_information side(seq.number_of_vertices(), seq.triangles());
-  encode_side_information(seq, cluster, K, settings, clock, side);
-  if(axes != nullptr) side.principal_axes = write_principal_axes_section(*axes);
-  Stream_header header = make_stream_header(seq, K, settings);
-
-  Encoded_sequence out;
-  Section_payload residuals, basis;
-  if(settings.lossless) {
-    residuals = encode_lossless_residuals(seq, side, K, settings, clock);
-    stats.rate_control_iterations = 0;
-  } else {
-    settings.report("prediction", 0);
-    const Prediction_errors errors = prediction_errors(seq, side);
-    clock.lap("prediction");
-    settings.report("rate control", 0);
-    Quantized_residuals q = encode_residuals_at_rate(errors, side, header, settings);
-    stats.rate_control_iterations = q.iterations;
-    stats.minimum_bpvf = q.minimum_bpvf;
-    for(int a = 0; a < 3; ++a) stats.residual_steps[a] = q.steps[a];
-    clock.lap("rate_control");
-    out.reconstruction = reconstruct_sequence(seq, side, errors, q, axes);
-    stats.trajectory_basis_components = q.basis_components;
-    residuals = std::move(q.section);
-    basis = std::move(q.basis_section);
+  stats.target_bpvf = given_settings.target == Encoding_target_kind::rate ? given_settings.target_bpvf : 0;
+  Encoder_settings settings = given_settings;
+  const Encoding_target_kind target = settings.target;
+  const bool bounded = target == Encoding_target_kind::max_vertex_error && !settings.lossless;
+  // the bound the coded errors must keep, the decoder's rounding set aside
+  double bound = settings.max_vertex_error;
+  if(bounded) {
+    double magnitude = 0;
+    for(double c : input.coordinates()) magnitude = (std::max)(magnitude, std::abs(c));
+    bound -= rounding_allowance(magnitude);
   }
 
-  settings.report("writing", 0);
-  out.bytes = write_stream(header, stream_payloads(side, residuals, uses_trajectory_basis(settings) ? &basis : nullptr));
-  out.reference_bytes = side.reference.bytes.size();
-  stats.bytes = out.bytes.size();
-  stats.section_bytes.clear();
-  stats.section_bytes.emplace_back("header", std::size_t(header.header_bytes));
-  for(const Section_entry& s : header.sections) stats.section_bytes.emplace_back(section_name(s.id), std::size_t(s.length));
-  return out;
+  Encoded_sequence out;
+  for(int attempt = 0;; ++attempt) {
+    if(bounded) {
+      settings.reference_bits = bound > 0 ? reference_bits_for_bound(seq.frame(0), seq.number_of_vertices(), bound) : 0;
+      if(settings.reference_bits == 0 || attempt == 3) {
+        out.bound_unreachable = true;
+        return out;
+      }
+    }
+    Side_information side(seq.number_of_vertices(), seq.triangles());
+    encode_side_information(seq, cluster, K, settings, clock, side);
+    if(axes != nullptr) side.principal_axes = write_principal_axes_section(*axes);
+    Encoding_target achieved{target, target == Encoding_target_kind::kg_error ? settings.target_kg_error
+                                     : target == Encoding_target_kind::max_vertex_error ? settings.max_vertex_error
+                                                                                        : settings.target_bpvf, 0};
+    // the section's size is that of its final content: the rate control measures it
+    if(target != Encoding_target_kind::rate) side.quality_target = write_quality_target_section(achieved);
+    Stream_header header = make_stream_header(seq, K, settings);
+    Section_payload residuals, basis;
+    if(settings.lossless) {
+      residuals = encode_lossless_residuals(seq, side, K, settings, clock);
+      stats.rate_control_iterations = 0;
+      out.reconstruction = Mesh_sequence();
+    } else {
+      settings.report("prediction", 0);
+      const Prediction_errors errors = prediction_errors(seq, side);
+      clock.lap("prediction");
+      Quantized_residuals q;
+      if(target == Encoding_target_kind::rate) {
+        settings.report("rate control", 0);
+        q = encode_residuals_at_rate(errors, side, header, settings);
+        clock.lap("rate_control");
+      } else if(target == Encoding_target_kind::kg_error) {
+        settings.report("quality control", 0);
+        const double spread = squared_spread(seq);
+        if(!(spread > 0))
+          throw Invalid_input_error("Mesh_sequence_encoder: a KG error target needs a sequence whose frames are not "
+                                    "single points (the KG error is undefined)");
+        const double kg = settings.target_kg_error / 100;
+        const double frame0_error = squared_distance(side.frame0.data(), seq.frame(0), 3 * seq.number_of_vertices());
+        q = encode_residuals_for_distortion(errors, side, header, settings, kg * kg * spread, frame0_error,
+                                            0.01 * attempt);
+        clock.lap("quality_control");
+      } else {
+        if(!encode_residuals_within_bound(seq, errors, side, header, settings, bound, q)) {
+          out.bound_unreachable = true;
+          return out;
+        }
+        clock.lap("error_bound");
+      }
+      stats.rate_control_iterations = q.iterations;
+      stats.minimum_bpvf = q.minimum_bpvf;
+      for(int a = 0; a < 3; ++a) stats.residual_steps[a] = q.steps[a];
+      out.reconstruction = reconstruct_sequence(seq, side, errors, q, axes);
+      stats.trajectory_basis_components = q.basis_components;
+      residuals = std::move(q.section);
+      basis = std::move(q.basis_section);
+      // the closed loop of the quality targets: what the decoder will compute, against the input
+      if(target == Encoding_target_kind::kg_error) {
+        achieved.achieved = 100 * std::sqrt(squared_distance(out.reconstruction.coordinates().data(),
+                                                             input.coordinates().data(), input.coordinates().size())
+                                            / squared_spread(input));
+        if(achieved.achieved > settings.target_kg_error) {
+          if(attempt < 20) continue; // finer steps (2^-0.01 a attempt) until below
+          throw Invalid_input_error("Mesh_sequence_encoder: the target KG error of " + format_rate(settings.target_kg_error)
+                                    + " % could not be met (achieved " + format_rate(achieved.achieved) + " %)");
+        }
+      } else if(target == Encoding_target_kind::max_vertex_error) {
+        achieved.achieved = max_vertex_error_as_decoded(input, out.reconstruction);
+        if(achieved.achieved > settings.max_vertex_error) {
+          bound *= 0.5;
+          continue;
+        }
+      }
+    }
+    if(target != Encoding_target_kind::rate) side.quality_target = write_quality_target_section(achieved);
+    stats.target = achieved;
+
+    settings.report("writing", 0);
+    out.bytes = write_stream(header, stream_payloads(side, residuals, uses_trajectory_basis(settings) ? &basis : nullptr));
+    out.reference_bytes = side.reference.bytes.size();
+    stats.bytes = out.bytes.size();
+    stats.section_bytes.clear();
+    stats.section_bytes.emplace_back("header", std::size_t(header.header_bytes));
+    for(const Section_entry& s : header.sections) stats.section_bytes.emplace_back(section_name(s.id), std::size_t(s.length));
+    return out;
+  }
 }
 
 } // namespace internal

@@ -36,18 +36,21 @@ struct Side_information
   Motion_model model;         // as the decoder will dequantize it
   Section_payload reference, keys, transforms, weights;
   Section_payload principal_axes; // empty when the stream is coded in the input's axes
+  Section_payload quality_target; // empty when the stream was encoded for a rate
 
   Side_information(std::size_t V, const std::vector<Mesh_sequence::Triangle>& triangles) : adjacency(V, triangles) {}
 };
 
 /// The sections of a stream, in the order of the header made by make_stream_header(): the side
-/// information, `residuals`, `basis` (none: nullptr), the principal axes if there are any.
+/// information, `residuals`, `basis` (none: nullptr), the principal axes and the quality
+/// target if there are any.
 inline std::vector<const Section_payload*> stream_payloads(const Side_information& side, const Section_payload& residuals,
                                                            const Section_payload* basis)
 {
   std::vector<const Section_payload*> p = {&side.reference, &side.keys, &side.transforms, &side.weights, &residuals};
   if(basis != nullptr) p.push_back(basis);
   if(!side.principal_axes.bytes.empty()) p.push_back(&side.principal_axes);
+  if(!side.quality_target.bytes.empty()) p.push_back(&side.quality_target);
   return p;
 }
 
