@@ -7,6 +7,8 @@
 #ifndef MESH_SEQUENCE_CODEC_COMMON_H
 #define MESH_SEQUENCE_CODEC_COMMON_H
 
+#include "reports.h"
+
 #include <CGAL/Mesh_sequence_compression/IO/PC2.h>
 #include <CGAL/Mesh_sequence_compression/IO/mesh_sequence_io.h>
 #include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
@@ -67,6 +69,22 @@ inline MSC::Mesh_sequence load_sequence(const std::string& mesh, const std::vect
   for(std::size_t f = 1; f < seq.number_of_frames(); ++f) out.append_frame(seq.frame(f));
   return out;
 }
+
+/// Writes each item of report_encoding() or report_stream_header() into `out`, named values as
+/// one object (in their order).
+struct Json_items
+{
+  json& out;
+  template <typename T>
+  void operator()(const char* name, const T& value) const { out[name] = value; }
+  template <typename T>
+  void operator()(const char* name, const Named_values<T>& values) const
+  {
+    json object = json::object();
+    for(const auto& p : values) object[p.first] = p.second;
+    out[name] = object;
+  }
+};
 
 /// Runs `body`, turning every exception into a message on standard error and exit code 1,
 /// and CLI11's parse errors into its usual output.

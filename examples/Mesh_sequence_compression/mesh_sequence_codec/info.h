@@ -10,18 +10,9 @@
 #include "common.h"
 #include "decode.h"
 
-#include <cstdint>
-#include <cstdio>
 #include <string>
 
 namespace mesh_sequence_codec {
-
-inline std::string hex_hash(std::uint64_t h)
-{
-  char text[19];
-  std::snprintf(text, sizeof text, "0x%016llx", static_cast<unsigned long long>(h));
-  return text;
-}
 
 inline int run_info(int argc, char** argv)
 {
@@ -34,25 +25,7 @@ inline int run_info(int argc, char** argv)
     const CGAL::Mesh_sequence_decoder d = open_compressed(input);
     json out;
     out["input"] = input;
-    out["format_version"] = d.format_version();
-    out["bytes"] = d.size_in_bytes();
-    out["vertices"] = d.number_of_vertices();
-    out["frames"] = d.number_of_frames();
-    out["triangles"] = d.number_of_triangles();
-    out["clusters"] = d.number_of_clusters();
-    out["reference_bits"] = d.reference_quantization_bits();
-    out["side_information_bits"] = d.side_information_quantization_bits();
-    out["residual_coder"] = d.residual_coder_name();
-    out["lossless"] = d.lossless();
-    out["trajectory_basis"] = d.has_trajectory_basis();
-    out["principal_axes"] = d.has_principal_axes();
-    out["connectivity"] = d.has_connectivity();
-    if(!d.has_connectivity()) out["connectivity_hash"] = hex_hash(d.connectivity_hash());
-    out["target_bpvf"] = d.target_bpvf();
-    out["bpvf"] = d.bpvf();
-    json sections = json::object();
-    for(const auto& s : d.sections()) sections[s.name] = s.bytes;
-    out["sections"] = sections;
+    report_stream_header(d, Json_items{out});
     if(as_json) {
       std::cout << out.dump() << std::endl;
     } else {
