@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The Python module mesh_sequence_compression (pybind11), built by the top-level project when
-# Python 3 and pybind11 are found (skipped with a message otherwise).
+# Python 3 and pybind11 are found (skipped with a message otherwise). With the tests, CTest
+# runs its pytest suite (python/tests) as the test python_bindings.
 cmake_minimum_required(VERSION 3.14)
 project(Mesh_sequence_compression_Python LANGUAGES CXX)
 
@@ -51,3 +52,16 @@ target_include_directories(mesh_sequence_compression PRIVATE
   "${CMAKE_CURRENT_SOURCE_DIR}/../examples/Mesh_sequence_compression/mesh_sequence_codec")
 target_compile_definitions(mesh_sequence_compression PRIVATE MSC_PYTHON_VERSION="${Mesh_sequence_compression_VERSION}")
 
+if(BUILD_TESTING AND MSC_BUILD_TESTS)
+  execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import numpy, pytest" RESULT_VARIABLE missing OUTPUT_QUIET ERROR_QUIET)
+  if(NOT missing EQUAL 0)
+    message(WARNING "Python module: ${Python3_EXECUTABLE} cannot import numpy and pytest (python3-numpy, "
+                    "python3-pytest): the test python_bindings will fail")
+  endif()
+  # The shared data as for the C++ tests: $MESH_SEQUENCE_DATA_DIR when set (CTest passes the
+  # environment on), else MSC_DATA_DIR; no cache or bytecode written into the source tree.
+  add_test(NAME python_bindings
+           COMMAND "${Python3_EXECUTABLE}" -m pytest -q -rs -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/tests")
+  set_tests_properties(python_bindings PROPERTIES
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:mesh_sequence_compression>;PYTHONDONTWRITEBYTECODE=1;MSC_DATA_DIR=${MSC_DATA_DIR}")
+endif()
