@@ -126,7 +126,8 @@ public:
   ///   \cgalParamNBegin{target_kg_error}
   ///     \cgalParamDescription{a KG error to meet, in percent, replacing `target_bpvf`: the encoder chooses the
   ///                           residual steps so that the decoded sequence's KG error (checked on what the decoder will
-  ///                           compute) lies between 0.97 and 1 times it, never above}
+  ///                           compute) lies between 0.97 and 1 times it, never above; if even the stream of the
+  ///                           minimum rate (every residual zero) is below that, that stream is kept}
   ///     \cgalParamType{a positive `double`}
   ///     \cgalParamDefault{none (a rate target)}
   ///     \cgalParamExtra{exclusive with `target_bpvf`, `max_vertex_error`, `relative_max_vertex_error` and `lossless`}

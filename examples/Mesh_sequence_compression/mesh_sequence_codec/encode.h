@@ -121,35 +121,7 @@ inline int run_encode(int argc, char** argv)
     MSC::internal::write_file_atomically(output, [&](std::ostream& out) { out.write(bytes.data(), std::streamsize(bytes.size())); });
     json out;
     out["output"] = output;
-    out["vertices"] = s.number_of_vertices;
-    out["frames"] = s.number_of_frames;
-    out["clusters"] = s.number_of_clusters;
-    out["bytes"] = s.bytes;
-    out["lossless"] = lossless;
-    out["connectivity"] = !no_connectivity;
-    out["target_bpvf"] = lossless || quality ? json(nullptr) : json(s.target_bpvf);
-    out["target"] = MSC::encoding_target_name(s.target.kind);
-    if(quality) {
-      out["target_value"] = s.target.target;
-      out["achieved"] = s.target.achieved;
-    }
-    out["max_vertex_error"] = s.max_vertex_error;
-    out["lossless_fallback"] = s.lossless_fallback;
-    out["bpvf"] = s.bpvf;
-    out["bpvf_without_frame0"] = s.bpvf_without_frame0;
-    out["minimum_bpvf"] = s.minimum_bpvf;
-    out["reference_bits_per_vertex"] = s.reference_bits_per_vertex;
-    out["kg_error"] = s.kg_error;
-    out["rmse"] = s.rmse;
-    out["residual_steps"] = {s.residual_steps[0], s.residual_steps[1], s.residual_steps[2]};
-    out["rate_control_iterations"] = s.rate_control_iterations;
-    out["trajectory_basis_components"] = s.trajectory_basis_components;
-    json sections = json::object();
-    for(const auto& p : s.section_bytes) sections[p.first] = p.second;
-    out["sections"] = sections;
-    json stages = json::object();
-    for(const auto& p : s.seconds) stages[p.first] = p.second;
-    out["seconds_per_stage"] = stages;
+    report_encoding(s, lossless, !no_connectivity, Json_items{out});
     out["load_seconds"] = load_seconds;
     out["seconds"] = s.total_seconds;
     if(as_json) {

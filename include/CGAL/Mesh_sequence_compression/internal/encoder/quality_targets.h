@@ -5,9 +5,10 @@
 // target_kg_error, max_vertex_error):
 //
 // - KG target: the squared error of the whole sequence is fixed by the target; the residual
-//   steps have the shape of the Lagrangian allocation for that distortion (rate_control.h) and
-//   a common scale searched, on the closed-loop squared error (cheap: no entropy coding), until
-//   the KG error lies in [0.97, 1] x the target.
+//   steps take the shape of a Lagrangian allocation (rate_control.h: for that squared error,
+//   then for the size it gave; the smaller stream is kept) and a common scale is searched, on
+//   the closed-loop squared error (cheap: no entropy coding), until the KG error lies in
+//   [0.97, 1] x the target.
 // - Maximum vertex error: a guarantee. Frame 0 gets the fewest reference bits whose decoded
 //   positions are within the bound; every later frame is quantized on a cubic lattice of step
 //   2 E / sqrt(3) (any point is within E of its nearest lattice point) against the decoder's
