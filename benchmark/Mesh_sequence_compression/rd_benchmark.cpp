@@ -63,6 +63,7 @@
 #include "baselines/method.h"
 #include "baselines/ours_codec.h"
 #include "baselines/pca_codec.h"
+#include "benchmark_io.h"
 
 #include <CGAL/Mesh_sequence_compression/IO/mesh_sequence_io.h>
 #include <CGAL/Mesh_sequence_compression/metrics.h>
@@ -83,6 +84,8 @@
 namespace MSC = CGAL::Mesh_sequence_compression;
 namespace fs = std::filesystem;
 using namespace msc_baselines;
+using msc_benchmark::Sequence_files;
+using msc_benchmark::csv_number;
 
 namespace {
 
@@ -94,56 +97,19 @@ struct Row
   std::string notes;
 };
 
-struct Sequence_files { std::string name, obj; std::vector<std::string> pc2; };
-
-// A folder per sequence with one OBJ and at least one PC2 file.
-std::vector<Sequence_files> discover(const fs::path& dir)
-{
-  std::vector<Sequence_files> out;
-  std::vector<fs::path> folders;
-  for(const auto& e : fs::directory_iterator(dir)) if(e.is_directory()) folders.push_back(e.path());
-  std::sort(folders.begin(), folders.end());
-  for(const fs::path& f : folders) {
-    Sequence_files s;
-    s.name = f.filename().string();
-    std::vector<std::string> objs;
-    for(const auto& e : fs::directory_iterator(f)) {
-      if(!e.is_regular_file()) continue;
-      std::string ext = e.path().extension().string();
-      std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-      if(ext == ".obj") objs.push_back(e.path().string());
-      else if(ext == ".pc2") s.pc2.push_back(e.path().string());
-    }
-    if(objs.empty() || s.pc2.empty()) continue;
-    std::sort(objs.begin(), objs.end());
-    std::sort(s.pc2.begin(), s.pc2.end());
-    s.obj = objs.front();
-    out.push_back(s);
-  }
-  return out;
-}
-
-std::string csv_number(double x)
-{
-  if(!std::isfinite(x)) return "";
-  std::ostringstream os;
-  os << std::setprecision(8) << x;
-  return os.str();
-}
-
 void write_csv(const std::string& path, const std::vector<Row>& rows)
 {
-  std::ofstream os(path);
-  if(!os) throw MSC::IO_error("rd_benchmark: cannot write " + path);
-  os << "sequence,method,target_bpvf,bpvf,bpvf_without_frame0,kg,sted,sted_spatial,sted_temporal,rmse_relative,"
-        "max_error,max_error_relative,encode_seconds,decode_seconds,parameters,notes\n";
-  for(const Row& r : rows)
-    os << r.sequence << ',' << r.method << ',' << csv_number(r.target_bpvf) << ',' << csv_number(r.bpvf) << ','
-       << csv_number(r.bpvf_without_frame0) << ',' << csv_number(r.kg) << ',' << csv_number(r.sted) << ','
-       << csv_number(r.sted_spatial) << ',' << csv_number(r.sted_temporal) << ',' << csv_number(r.rmse_relative) << ','
-       << csv_number(r.max_error) << ',' << csv_number(r.max_error_relative) << ',' << csv_number(r.encode_seconds) << ','
-       << csv_number(r.decode_seconds) << ',' << r.parameters << ',' << r.notes << '\n';
-  if(!os) throw MSC::IO_error("rd_benchmark: writing " + path + " failed");
+  msc_benchmark::write_csv_file(
+    "rd_benchmark", path,
+    "sequence,method,target_bpvf,bpvf,bpvf_without_frame0,kg,sted,sted_spatial,sted_temporal,rmse_relative,"
+    "max_error,max_error_relative,encode_seconds,decode_seconds,parameters,notes",
+    rows, [](std::ostream& os, const Row& r) {
+      os << r.sequence << ',' << r.method << ',' << csv_number(r.target_bpvf) << ',' << csv_number(r.bpvf) << ','
+         << csv_number(r.bpvf_without_frame0) << ',' << csv_number(r.kg) << ',' << csv_number(r.sted) << ','
+         << csv_number(r.sted_spatial) << ',' << csv_number(r.sted_temporal) << ',' << csv_number(r.rmse_relative) << ','
+         << csv_number(r.max_error) << ',' << csv_number(r.max_error_relative) << ',' << csv_number(r.encode_seconds) << ','
+         << csv_number(r.decode_seconds) << ',' << r.parameters << ',' << r.notes << '\n';
+    });
 }
 
 // OUT.csv -> OUT.bd.csv, OUT.summary.csv
@@ -237,7 +203,7 @@ int main(int argc, char** argv)
       std::cerr << "rd_benchmark: data folder " << data << " not found (--data DIR or MESH_SEQUENCE_DATA_DIR)\n";
       return 1;
     }
-    std::vector<Sequence_files> sequences = discover(data);
+    std::vector<Sequence_files> sequences = msc_benchmark::discover_sequences(data);
     for(const std::string& s : wanted_sequences)
       if(std::none_of(sequences.begin(), sequences.end(), [&](const Sequence_files& f) { return f.name == s; })) {
         std::cerr << "rd_benchmark: no sequence " << s << " (an OBJ and PC2 files) in " << data << "\n";

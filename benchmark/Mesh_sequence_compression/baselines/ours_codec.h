@@ -29,6 +29,23 @@
 
 namespace msc_baselines {
 
+#ifdef MSC_BENCHMARK_HAVE_OURS
+typedef CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3> Ours_mesh;
+
+/// frame 0 and the connectivity of `seq` as the mesh the encoder takes, vertex `i` the
+/// sequence's vertex `i`. \throws Invalid_input_error if it is not a manifold Surface_mesh.
+inline Ours_mesh reference_surface_mesh(const MSC::Mesh_sequence& seq)
+{
+  Ours_mesh sm;
+  std::vector<Ours_mesh::Vertex_index> vs;
+  for(std::size_t v = 0; v < seq.number_of_vertices(); ++v) vs.push_back(sm.add_vertex(seq.point<Ours_mesh::Point>(0, v)));
+  for(const auto& t : seq.triangles())
+    if(sm.add_face(vs[t[0]], vs[t[1]], vs[t[2]]) == Ours_mesh::null_face())
+      throw MSC::Invalid_input_error("ours: the reference mesh is not a manifold Surface_mesh");
+  return sm;
+}
+#endif
+
 class Ours_method : public Rd_method
 {
 public:
@@ -76,14 +93,8 @@ public:
   void sweep(const MSC::Mesh_sequence& seq, const std::function<void(Coded_point&)>& emit) override
   {
 #ifdef MSC_BENCHMARK_HAVE_OURS
-    typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-    typedef CGAL::Surface_mesh<K::Point_3> Mesh;
-    Mesh sm;
-    std::vector<Mesh::Vertex_index> vs;
-    for(std::size_t v = 0; v < seq.number_of_vertices(); ++v) vs.push_back(sm.add_vertex(seq.point<K::Point_3>(0, v)));
-    for(const auto& t : seq.triangles())
-      if(sm.add_face(vs[t[0]], vs[t[1]], vs[t[2]]) == Mesh::null_face())
-        throw MSC::Invalid_input_error("ours: the reference mesh is not a manifold Surface_mesh");
+    typedef Ours_mesh Mesh;
+    const Mesh sm = reference_surface_mesh(seq);
     Stopwatch ts;
     // the paper's scheme: the encoder's own segmentation (motion-aware, K = 30), run once for the
     // whole sweep; the default codec runs its own in every encode (it chooses K = 30 or 1)
