@@ -1,14 +1,17 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Rate at equal maximum vertex error: the package's lossless mode against ZFP's fixed-accuracy
-// mode (baselines/zfp_codec.h) on the same float32 positions.
+// Rate at equal maximum vertex error: the package's max-error mode (the encoder's named
+// parameter max_vertex_error) and its lossless mode against ZFP's fixed-accuracy mode
+// (baselines/zfp_codec.h), on the same float32 positions.
 //
 //   benchmark_max_error [--data DIR] [--sequences cow,dance,...] [--errors 1e-3,1e-4] [--csv OUT.csv]
 //
 // DIR as for rd_benchmark (default $MESH_SEQUENCE_DATA_DIR or the compiled MSC_DATA_DIR);
 // default sequences: every one in DIR; default errors 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5. An
 // error E is given relative to the bounding-box diagonal of frame 0. For each sequence and E:
+//   ours_max_error       our encoder with max_vertex_error(E diagonal); `reported_max_error` is
+//                        what its statistics say, `max_error` what is measured on the decoder's output
 //   zfp_<layout>         plain ZFP: the largest of its tolerances (powers of two) whose measured
 //                        maximum vertex error is <= E
 //   zfp_<layout>_scaled  the same with the tolerance searched in between by bisection on log
@@ -95,7 +98,8 @@ class Sequence_run
 public:
   Sequence_run(const std::string& name, const MSC::Mesh_sequence& seq)
     : name_(name), seq_(seq), diagonal_(MSC::bounding_box_diagonal(seq, 0)),
-      connectivity_bytes_(static_coder_connectivity_bytes(seq)), traversal_(connectivity_traversal_order(seq)) {}
+      connectivity_bytes_(static_coder_connectivity_bytes(seq)), traversal_(connectivity_traversal_order(seq)),
+      mesh_(reference_surface_mesh(seq)) {}
 
   double diagonal() const { return diagonal_; }
   const std::vector<Row>& rows() const { return rows_; }
@@ -142,6 +146,13 @@ public:
   void at_error(double relative)
   {
     const double bound = relative * diagonal_;
+    // ours: the error measured here on the decoder's output, the encoder's own figure beside it
+    MSC::Mesh_sequence_encoding_statistics stats;
+    Coded_point p = ours(MSC::parameters::max_vertex_error(bound), stats);
+    p.parameters = "max_vertex_error=" + csv_number(bound);
+    p.notes += ";rate_control_iterations=" + std::to_string(stats.rate_control_iterations)
+               + (stats.lossless_fallback ? ";lossless_fallback" : "");
+    add(relative, "ours_max_error", p).reported_max_error = stats.max_vertex_error;
     for(Zfp_layout l : zfp_layouts()) {
       Zfp_search_result z = zfp_at_max_error(seq_, l, bound, connectivity_bytes_);
       Coded_point plain;
@@ -172,14 +183,15 @@ private:
     return {Zfp_layout::sequence_3d, Zfp_layout::sequence_planes, Zfp_layout::frame_2d, Zfp_layout::frame_1d};
   }
 
-  Coded_point ours_lossless() const
+  // codes the sequence with our encoder and `np`, decodes the stream with our decoder
+  template <class NamedParameters>
+  Coded_point ours(const NamedParameters& np, MSC::Mesh_sequence_encoding_statistics& stats) const
   {
-    const Ours_mesh sm = reference_surface_mesh(seq_);
     Coded_point p;
     std::ostringstream os;
     Stopwatch te;
-    CGAL::Mesh_sequence_encoder<Ours_mesh> encoder(sm, MSC::parameters::lossless(true));
-    const MSC::Mesh_sequence_encoding_statistics stats = encoder.encode(seq_, os);
+    CGAL::Mesh_sequence_encoder<Ours_mesh> encoder(mesh_, np);
+    stats = encoder.encode(seq_, os);
     p.encode_seconds = te.seconds();
     const std::string bytes = os.str();
     Stopwatch td;
@@ -187,8 +199,15 @@ private:
     p.decoded = decoder.decode();
     p.decode_seconds = td.seconds();
     p.bytes = bytes.size();
-    p.parameters = "lossless";
     p.notes = "clusters=" + std::to_string(stats.number_of_clusters);
+    return p;
+  }
+
+  Coded_point ours_lossless() const
+  {
+    MSC::Mesh_sequence_encoding_statistics stats;
+    Coded_point p = ours(MSC::parameters::lossless(true), stats);
+    p.parameters = "lossless";
     return p;
   }
 
@@ -197,22 +216,31 @@ private:
   double diagonal_;
   std::uint64_t connectivity_bytes_;
   std::vector<std::uint32_t> traversal_; // the static mesh coder's vertex order
+  Ours_mesh mesh_;                       // frame 0, what our encoder takes
   std::vector<Row> rows_;
 };
+
+// a / b to 5 digits, marked when a exceeds b (a broken bound)
+std::string ratio(double a, double b)
+{
+  std::ostringstream os;
+  os << std::setprecision(5) << a / b << (a > b ? "!" : "");
+  return os.str();
+}
 
 void print_table(const std::vector<Row>& rows)
 {
   std::cout << std::left << std::setw(9) << "rel.E" << std::setw(11) << "abs.E" << std::setw(34) << "method"
             << std::right << std::setw(10) << "bytes" << std::setw(9) << "bpvf" << std::setw(12) << "max.err"
-            << std::setw(9) << "err/E" << std::setw(12) << "reported" << std::setw(11) << "KG %" << std::setw(9)
+            << std::setw(10) << "err/E" << std::setw(12) << "reported" << std::setw(11) << "KG %" << std::setw(9)
             << "enc s" << std::setw(9) << "dec s" << "  parameters" << std::endl;
   for(const Row& r : rows) {
     const bool lossless = !std::isfinite(r.relative_error);
     std::cout << std::left << std::setprecision(3) << std::setw(9) << (lossless ? "lossless" : short_number(r.relative_error))
               << std::setw(11) << (lossless ? "-" : short_number(r.absolute_error)) << std::setw(34) << r.method
               << std::right << std::setw(10) << r.bytes << std::setprecision(4) << std::setw(9) << r.bpvf
-              << std::setw(12) << r.max_error << std::setw(9)
-              << (lossless ? std::string("-") : short_number(r.max_error / r.absolute_error)) << std::setw(12)
+              << std::setw(12) << r.max_error << std::setw(10)
+              << (lossless ? std::string("-") : ratio(r.max_error, r.absolute_error)) << std::setw(12)
               << (std::isfinite(r.reported_max_error) ? short_number(r.reported_max_error) : std::string("-"))
               << std::setw(11) << r.kg << std::setprecision(3) << std::setw(9) << r.encode_seconds << std::setw(9)
               << r.decode_seconds << "  " << r.parameters << (r.notes.empty() ? "" : "; " + r.notes) << std::endl;
@@ -250,7 +278,7 @@ void print_summary(const std::string& sequence, const std::vector<Row>& rows, do
   auto rate = [](const Row* r) { return r ? short_number(r->bpvf) : std::string("n/a"); };
   std::cout << "summary " << std::left << std::setw(17) << sequence << " E = " << std::setw(6) << short_number(relative)
             << std::right << " diag: ours " << rate(ours) << " bpvf (max error/E "
-            << (ours ? short_number(ours->max_error / ours->absolute_error) : std::string("n/a")) << "), ZFP "
+            << (ours ? ratio(ours->max_error, ours->absolute_error) : std::string("n/a")) << "), ZFP "
             << rate(whole) << " whole sequence (" << whole->method << "), " << rate(per_frame) << " per frame ("
             << per_frame->method << "), plain " << rate(plain) << " (" << plain->method << "); ours/best ZFP "
             << (ours ? short_number(ours->bpvf / zfp->bpvf) : std::string("n/a")) << "; lossless "
