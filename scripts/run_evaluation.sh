@@ -42,6 +42,7 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DMSC_BUILD_TESTS=OFF -D
       -DMSC_BUILD_BENCHMARKS=ON > "$build/cmake.log" 2>&1 || { cat "$build/cmake.log"; exit 1; }
 targets="benchmark_segmentation benchmark_codec benchmark_scaling"
 [ -z "$reuse_rd" ] && targets="rd_benchmark $targets"
+grep -q "benchmark_max_error" "$build/Makefile" 2>/dev/null && targets="$targets benchmark_max_error" # zfp found
 # shellcheck disable=SC2086
 cmake --build "$build" -j "${JOBS:-$(nproc)}" --target $targets
 bin="$build/benchmark/Mesh_sequence_compression"
@@ -77,6 +78,13 @@ for s in cow chicken_crossing dance horse_gallop samba; do "$bin/benchmark_scali
 for f in 25 50 100 200; do
   "$bin/benchmark_scaling" --data "$data" --sequence dance --frames "$f" | sed 's/^dance,/dance_frames,/' | tee -a "$scaling"
 done
+
+if [ -x "$bin/benchmark_max_error" ]; then
+  echo "== rate at a guaranteed maximum vertex error, against ZFP (benchmark_max_error)"
+  "$bin/benchmark_max_error" --data "$data" --csv "$results/max_error.csv" | tee "$results/max_error.log"
+else
+  rm -f "$results/max_error.csv" # not built (no libzfp-dev): the page leaves the section out
+fi
 
 echo "== page and plots"
 cpu="$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //' || echo unknown)"

@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Writes the results page of the user manual (a Doxygen page) and the gnuplot data files from
 the outputs of scripts/run_evaluation.sh: rd_all.csv and rd_all.log (rd_benchmark),
-segmentation.log (benchmark_segmentation), rmse.log (benchmark_codec --rmse) and scaling.csv
-(benchmark_scaling). Python standard library only."""
+segmentation.log (benchmark_segmentation), rmse.log (benchmark_codec --rmse), scaling.csv
+(benchmark_scaling) and max_error.csv (benchmark_max_error, when it was built). Python standard library only."""
 
 import argparse
 import csv
@@ -242,6 +242,52 @@ def fmt(x, digits=3):
     return "%.*g" % (digits, x)
 
 
+def max_error_section(rows, note):
+    """The section on rate against a guaranteed maximum vertex error (benchmark_max_error's CSV):
+    per sequence and relative bound, ours, the best ZFP layout of the whole sequence and per
+    frame, ZFP with its own tolerances in the input's order, and the lossless modes."""
+    out = []
+    w = out.append
+    w("\\section msc_results_max_error Rate at a guaranteed maximum vertex error")
+    w("")
+    w("`benchmark_max_error` (%s): our `relative_max_vertex_error` mode against ZFP's fixed-accuracy" % note)
+    w("mode (libzfp-dev) on the same float32 positions, every rate charged the connectivity (the static")
+    w("mesh coder's bytes, as every peer). ZFP bounds each value, not each vertex, so its tolerance is")
+    w("searched for the largest whose *measured* maximum Euclidean vertex error is within the bound: its")
+    w("own power-of-two tolerances (\"plain\", the input's vertex order), then a bisection with the data")
+    w("scaled, also in the static coder's traversal order; the best of the layouts is shown (whole")
+    w("sequence: \\f$V \\times 3 \\times F\\f$ or three \\f$V \\times F\\f$ planes; per frame: \\f$V \\times 3\\f$ or three 1-D")
+    w("arrays). The maximum error of every method is measured on its decoded frames; err/E is that over the bound.")
+    w("")
+    w("| sequence | bound / diagonal | ours bpvf (err/E) | best ZFP, whole sequence (err/E) | best ZFP, per frame | plain ZFP | ours / best ZFP | ours lossless |")
+    w("|---|---|---|---|---|---|---|---|")
+    seqs = []
+    for r in rows:
+        if r["sequence"] not in seqs:
+            seqs.append(r["sequence"])
+    for seq in seqs:
+        rs = [r for r in rows if r["sequence"] == seq]
+        lossless = [num(r["bpvf"]) for r in rs if r["method"] == "ours_lossless"]
+        bounds = sorted({num(r["relative_error"]) for r in rs if r["relative_error"]}, reverse=True)
+        for b in bounds:
+            at = [r for r in rs if r["relative_error"] and num(r["relative_error"]) == b]
+            ours = [r for r in at if r["method"] == "ours_max_error"]
+            whole = [r for r in at if r["method"].startswith("zfp_seq")]
+            frame = [r for r in at if r["method"].startswith("zfp_frame")]
+            plain = [r for r in at if r["method"] in ("zfp_seq_3d", "zfp_seq_planes", "zfp_frame_2d", "zfp_frame_1d")]
+            best = lambda xs: min(xs, key=lambda r: num(r["bpvf"])) if xs else None
+            bw, bf, bp = best(whole), best(frame), best(plain)
+            o = ours[0] if ours else None
+            def cell(r):
+                return "-" if r is None else "%s (%s)" % (fmt(num(r["bpvf"])), fmt(num(r["max_error_relative"]) / b, 5))
+            zbest = min([num(r["bpvf"]) for r in (bw, bf) if r is not None] or [float("nan")])
+            w("| %s | %g | %s | %s | %s | %s | %s | %s |" % (
+                seq, b, cell(o), cell(bw), cell(bf), "-" if bp is None else fmt(num(bp["bpvf"])),
+                fmt(num(o["bpvf"]) / zbest) if o is not None else "-", fmt(lossless[0]) if lossless else "-"))
+    w("")
+    return out
+
+
 def page(args, rd_rows, methods, bd, seg, rmse, v_rows, f_rows, published):
     L = []
     w = L.append
@@ -398,6 +444,10 @@ def page(args, rd_rows, methods, bd, seg, rmse, v_rows, f_rows, published):
     w("")
 
     # published figures
+    max_error_csv = os.path.join(args.results, "max_error.csv")
+    if os.path.exists(max_error_csv):
+        for line in max_error_section(read_csv(max_error_csv), "this run"):
+            w(line)
     w("\\section msc_results_published Published figures (published, not re-run)")
     w("")
     if published:
