@@ -638,7 +638,7 @@ private:
       stats.max_vertex_error = 0;
       return;
     }
-    stats.max_vertex_error = MSC::internal::max_vertex_error_as_decoded(seq, encoded.reconstruction);
+    stats.max_vertex_error = encoded.max_vertex_error;
     try {
       stats.kg_error = MSC::kg_error(seq, encoded.reconstruction);
     } catch(const MSC::Invalid_input_error&) {

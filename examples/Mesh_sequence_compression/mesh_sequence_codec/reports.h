@@ -33,6 +33,18 @@ inline std::string hex_hash(std::uint64_t h)
 template <typename T>
 using Named_values = std::vector<std::pair<std::string, T> >;
 
+/// Calls `item(name, value)` for the target `t`: its kind, and for a quality target its value
+/// and what was achieved.
+template <typename Item>
+void report_target(const CGAL::Mesh_sequence_compression::Encoding_target& t, Item&& item)
+{
+  item("target", std::string(CGAL::Mesh_sequence_compression::encoding_target_name(t.kind)));
+  if(t.kind != CGAL::Mesh_sequence_compression::Encoding_target_kind::rate) {
+    item("target_value", t.target);
+    item("achieved", t.achieved);
+  }
+}
+
 /// Calls `item(name, value)` for what an encoding reports, in order, from the vertex count to
 /// the seconds per stage; values are numbers, booleans, `nullptr` (no target rate when
 /// lossless or a quality target), strings, a `std::array<double, 3>` and `Named_values`.
@@ -49,11 +61,7 @@ void report_encoding(const CGAL::Mesh_sequence_compression::Mesh_sequence_encodi
   const bool quality = s.target.kind != CGAL::Mesh_sequence_compression::Encoding_target_kind::rate;
   if(lossless || quality) item("target_bpvf", nullptr);
   else item("target_bpvf", s.target_bpvf);
-  item("target", std::string(CGAL::Mesh_sequence_compression::encoding_target_name(s.target.kind)));
-  if(quality) {
-    item("target_value", s.target.target);
-    item("achieved", s.target.achieved);
-  }
+  report_target(s.target, item);
   item("max_vertex_error", s.max_vertex_error);
   item("lossless_fallback", s.lossless_fallback);
   item("bpvf", s.bpvf);
@@ -90,12 +98,7 @@ void report_stream_header(const CGAL::Mesh_sequence_decoder& d, Item&& item)
   item("connectivity", d.has_connectivity());
   if(!d.has_connectivity()) item("connectivity_hash", hex_hash(d.connectivity_hash()));
   item("target_bpvf", d.target_bpvf());
-  const CGAL::Mesh_sequence_compression::Encoding_target target = d.encoding_target();
-  item("target", std::string(CGAL::Mesh_sequence_compression::encoding_target_name(target.kind)));
-  if(target.kind != CGAL::Mesh_sequence_compression::Encoding_target_kind::rate) {
-    item("target_value", target.target);
-    item("achieved", target.achieved);
-  }
+  report_target(d.encoding_target(), item);
   item("bpvf", d.bpvf());
   Named_values<std::size_t> sections;
   for(const auto& s : d.sections()) sections.emplace_back(s.name, s.bytes);

@@ -78,6 +78,7 @@ struct Encoded_sequence
   std::vector<std::uint8_t> bytes;
   std::size_t reference_bytes = 0; // of the reference mesh section
   Mesh_sequence reconstruction;    // empty for a lossless stream
+  double max_vertex_error = 0;     // of the reconstruction against the input (max_vertex_error_as_decoded())
   bool bound_unreachable = false;  // max_vertex_error only: no lossy stream keeps the bound (no bytes)
 };
 
@@ -107,6 +108,12 @@ inline Encoded_sequence encode_sequence(const Mesh_sequence& seq, const std::vec
     bound -= rounding_allowance(magnitude);
   }
 
+  // the KG error's denominator, of the input (the coding axes are a rotation of it)
+  const double spread = target == Encoding_target_kind::kg_error ? squared_spread(input) : 0;
+  if(target == Encoding_target_kind::kg_error && !(spread > 0))
+    throw Invalid_input_error("Mesh_sequence_encoder: a KG error target needs a sequence whose frames are not "
+                              "single points (the KG error is undefined)");
+
   Encoded_sequence out;
   for(int attempt = 0;; ++attempt) {
     if(bounded) {
@@ -129,7 +136,6 @@ inline Encoded_sequence encode_sequence(const Mesh_sequence& seq, const std::vec
     if(settings.lossless) {
       residuals = encode_lossless_residuals(seq, side, K, settings, clock);
       stats.rate_control_iterations = 0;
-      out.reconstruction = Mesh_sequence();
     } else {
       settings.report("prediction", 0);
       const Prediction_errors errors = prediction_errors(seq, side);
@@ -141,10 +147,6 @@ inline Encoded_sequence encode_sequence(const Mesh_sequence& seq, const std::vec
         clock.lap("rate_control");
       } else if(target == Encoding_target_kind::kg_error) {
         settings.report("quality control", 0);
-        const double spread = squared_spread(seq);
-        if(!(spread > 0))
-          throw Invalid_input_error("Mesh_sequence_encoder: a KG error target needs a sequence whose frames are not "
-                                    "single points (the KG error is undefined)");
         const double kg = settings.target_kg_error / 100;
         const double frame0_error = squared_distance(side.frame0.data(), seq.frame(0), 3 * seq.number_of_vertices());
         q = encode_residuals_for_distortion(errors, side, header, settings, kg * kg * spread, frame0_error,
@@ -165,17 +167,18 @@ inline Encoded_sequence encode_sequence(const Mesh_sequence& seq, const std::vec
       residuals = std::move(q.section);
       basis = std::move(q.basis_section);
       // the closed loop of the quality targets: what the decoder will compute, against the input
+      out.max_vertex_error = max_vertex_error_as_decoded(input, out.reconstruction);
       if(target == Encoding_target_kind::kg_error) {
         achieved.achieved = 100 * std::sqrt(squared_distance(out.reconstruction.coordinates().data(),
                                                              input.coordinates().data(), input.coordinates().size())
-                                            / squared_spread(input));
+                                            / spread);
         if(achieved.achieved > settings.target_kg_error) {
           if(attempt < 20) continue; // finer steps (2^-0.01 a attempt) until below
           throw Invalid_input_error("Mesh_sequence_encoder: the target KG error of " + format_rate(settings.target_kg_error)
                                     + " % could not be met (achieved " + format_rate(achieved.achieved) + " %)");
         }
       } else if(target == Encoding_target_kind::max_vertex_error) {
-        achieved.achieved = max_vertex_error_as_decoded(input, out.reconstruction);
+        achieved.achieved = out.max_vertex_error;
         if(achieved.achieved > settings.max_vertex_error) {
           bound *= 0.5;
           continue;
