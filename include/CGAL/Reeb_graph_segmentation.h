@@ -17,6 +17,7 @@
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/cluster_count_adjustment.h>
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/motion_refinement.h>
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/principal_curvatures.h>
+#include <CGAL/Mesh_sequence_compression/internal/segmentation/reeb_arcs.h>
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/reeb_graph_construction.h>
 #include <CGAL/Mesh_sequence_compression/internal/support/stopwatch.h>
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/feature_points.h>
@@ -77,29 +78,35 @@ auto with_segmentation_eigenpairs(const NamedParameters& np)
 ///    adjacent intervals with the same count are merged, and the merged interval recounted,
 ///    until no two adjacent intervals have the same count; the components of the final
 ///    intervals are the nodes, joined when they touch.
-/// 4. **Boundary refinement** (eq. 2): each node boundary, the level set \f$\mu = \mu_c\f$,
-///    moves to the nearby level \f$\mu'\f$ of least concavity energy: the mean along the
-///    level curve of \f$K_{min}\f$ (CGAL's `Monge_via_jet_fitting`, negative in concave
-///    folds) smoothed by a Gaussian of `concavity_smoothing` in normalised arc length. The search
-///    descends from \f$\mu_c\f$ over `number_of_refinement_steps` levels on each side, within half the
-///    narrower node's interval; each step is an iteration.
-/// 5. **K clusters**: the labelling is split into connected clusters; clusters under
-///    \f$1/(4K)\f$ of the mean component area (topological noise of thin intervals) are
-///    merged into the neighbour they share most edges with; if there are fewer than `K`,
-///    `K` is apportioned among the clusters by area (largest remainders) and each cluster
-///    is cut into its number of equal-area slabs along level sets of \f$\mu\f$; while
-///    there are more than `K`, the smallest cluster is merged into the neighbour it shares
-///    most edges with. Every vertex gets a cluster, every cluster is connected,
-///    and every connected component of the mesh gets at least one cluster: the result has
-///    exactly \f$\max(K, C)\f$ clusters, \f$C\f$ the number of components.
-/// 6. **Motion-aware refinement** (only when `animation_frames` are given): boundary
-///    vertices move to the adjacent cluster whose least-squares affine motion (eq. 3)
+/// 4. **K clusters** (this package's step; the paper does not say how it reaches \f$K\f$):
+///    the nodes are joined along regular chains of the graph into its arcs, so that a branch
+///    is cut only at its own critical levels (not wherever another limb changes the count);
+///    arcs whose vertices span at most one interval of \f$\mu\f$ (a critical value that fell
+///    into the interval: discretisation noise) are merged into the neighbour they share most
+///    edges with; `K` is apportioned among the arcs by area (largest remainders, at least one
+///    each) and each arc is cut into its number of equal-area slabs along level sets of
+///    \f$\mu\f$; while there are more than `K` clusters, the smallest is merged into the
+///    neighbour it shares most edges with. Every vertex gets a cluster, every cluster is
+///    connected, and every connected component of the mesh gets at least one cluster: the
+///    result has exactly \f$\max(K, C)\f$ clusters, \f$C\f$ the number of components.
+///    This is the partition \f$\Pi_0\f$.
+/// 5. **Concavity refinement** (eq. 2), of every boundary of \f$\Pi_0\f$ that is a level set
+///    \f$\mu = \mu_c\f$: candidate levels \f$\mu'\f$ within half the smaller cluster's range
+///    of \f$\mu\f$ (`number_of_refinement_steps` on each side); the concavity of a level is the
+///    median, along its level curve, of \f$K_{min}\f$ (CGAL's `Monge_via_jet_fitting`, negative
+///    in concave folds) smoothed by a Gaussian of `concavity_smoothing` in normalised arc
+///    length; the boundary moves to the most concave level if that is a crease (more concave
+///    than \f$-2\pi/L\f$, \f$L\f$ the curve's length: the surface bends inwards across the
+///    curve more sharply than the curve turns around the limb), and stays otherwise.
+/// 6. **Motion-aware refinement** (this package's step; only when `animation_frames` are given):
+///    boundary vertices move to the adjacent cluster whose least-squares affine motion (eq. 3)
 ///    predicts them best, keeping clusters connected, until no vertex moves (at most
 ///    `max_motion_iterations` sweeps); this never
 ///    raises \f$E(\Pi)\f$ (`Mesh_sequence_compression::motion_compensation_error()`).
 ///
-/// The partition \f$\Pi_0\f$ (steps 1–3 and 5, without refinement) is kept too, so that
-/// \f$E(\Pi_0)\f$ and \f$E(\Pi)\f$ of the paper's Table 1 can be compared.
+/// The partition \f$\Pi_0\f$ (steps 1–4, without refinement) is kept too, and with frames the
+/// statistics give \f$E\f$ after each step, so that the paper's Table 1 can be compared stage
+/// by stage.
 ///
 /// Vertex indices below are those of the vertex index map (named parameter
 /// `vertex_index_map`, default the mesh's own); they are also the vertex order of a
@@ -128,19 +135,28 @@ public:
     double diffusion_time = 0;
     /// number of nodes of the Reeb graph
     std::size_t reeb_nodes = 0;
-    /// number of edges of the Reeb graph (boundaries)
+    /// number of edges of the Reeb graph
     std::size_t reeb_edges = 0;
+    /// number of arcs of the Reeb graph (its nodes joined along regular chains), before the thin ones are merged
+    std::size_t reeb_arcs = 0;
+    /// arcs no thicker than one interval of \f$\mu\f$, merged into a neighbour
+    std::size_t thin_arcs_merged = 0;
+    /// boundaries between clusters of \f$\Pi_0\f$ that are level sets of \f$\mu\f$ (the candidates of the concavity refinement)
+    std::size_t boundaries = 0;
     /// boundaries moved by the concavity refinement
     std::size_t boundaries_moved = 0;
-    /// descent steps of the concavity refinement, over all boundaries
+    /// candidate levels of the concavity refinement evaluated, over all boundaries
     std::size_t boundary_iterations = 0;
     /// sweeps of the motion-aware refinement that moved vertices (0 without frames)
     std::size_t motion_iterations = 0;
     /// vertex moves of the motion-aware refinement
     std::size_t motion_moves = 0;
+    /// \f$E\f$ of the Reeb graph's nodes as clusters, before any adjustment to \f$K\f$ (NaN without frames,
+    /// or when frame 0 is a single point)
+    double error_reeb_graph = std::numeric_limits<double>::quiet_NaN();
     /// \f$E(\Pi_0)\f$, the error of the unrefined partition (NaN without frames, or when frame 0 is a single point)
     double error_unrefined = std::numeric_limits<double>::quiet_NaN();
-    /// \f$E\f$ after the concavity refinement alone (NaN without frames or refinement)
+    /// \f$E\f$ after the concavity refinement alone, step 5 (NaN without frames or refinement)
     double error_concavity_refined = std::numeric_limits<double>::quiet_NaN();
     /// \f$E(\Pi)\f$, the error of the final partition (NaN without frames)
     double error_refined = std::numeric_limits<double>::quiet_NaN();
@@ -199,7 +215,8 @@ public:
   ///     \cgalParamDefault{0.1}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{number_of_intervals}
-  ///     \cgalParamDescription{number of equal intervals of \f$\mu\f$ per component before merging (step 3)
+  ///     \cgalParamDescription{number of equal intervals of \f$\mu\f$ per component before merging (step 3); an arc
+  ///                           spanning at most one of them is merged into a neighbour (step 4)
   ///                           (`Mesh_sequence_compression::parameters::number_of_intervals()`)}
   ///     \cgalParamType{`unsigned int`}
   ///     \cgalParamDefault{64}
@@ -207,14 +224,15 @@ public:
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{number_of_refinement_steps}
   ///     \cgalParamDescription{candidate levels on each side of \f$\mu_c\f$ in the concavity refinement of a boundary
-  ///                           (step 4) (`Mesh_sequence_compression::parameters::number_of_refinement_steps()`)}
+  ///                           (step 5) (`Mesh_sequence_compression::parameters::number_of_refinement_steps()`)}
   ///     \cgalParamType{`unsigned int`}
   ///     \cgalParamDefault{10}
   ///     \cgalParamExtra{0 leaves every boundary at \f$\mu_c\f$}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{concavity_smoothing}
   ///     \cgalParamDescription{width \f$\sigma\f$ of the Gaussian smoothing \f$K_{min}\f$ along a boundary, in normalised
-  ///                           arc length (step 4) (`Mesh_sequence_compression::parameters::concavity_smoothing()`)}
+  ///                           arc length, before its median is taken (step 5)
+  ///                           (`Mesh_sequence_compression::parameters::concavity_smoothing()`)}
   ///     \cgalParamType{`double`, positive}
   ///     \cgalParamDefault{0.05}
   ///   \cgalParamNEnd
@@ -414,33 +432,33 @@ private:
     stats_.reeb_edges = rc.edges.size();
     stats_.seconds_reeb_graph = watch.lap();
 
-    // 5 without refinement: Pi_0
-    unrefined_ = rc.node_of_vertex;
+    // 4. arcs of the Reeb graph, then K clusters: Pi_0
+    const MSCI::Reeb_arcs_statistics arcs = MSCI::reeb_arc_labels(mesh, rc, mu_, area, intervals, unrefined_);
+    stats_.reeb_arcs = arcs.arcs;
+    stats_.thin_arcs_merged = arcs.thin_merged;
     MSCI::adjust_cluster_count(mesh, mu_, area, K, unrefined_);
     stats_.seconds_cluster_count = watch.lap();
+    number_of_clusters_ = MSCI::renumber_clusters(unrefined_);
 
-    std::vector<double> refined_levels;
     if(refine) {
-      // 4. concavity refinement of the Reeb boundaries, then 5
+      // 5. concavity refinement of every boundary of Pi_0
       report("segmentation: concavity", 0.6);
       kmin_ = MSCI::principal_curvatures(mesh).k_min;
       stats_.seconds_curvature = watch.lap();
-      clusters_ = rc.node_of_vertex;
+      clusters_ = unrefined_;
       MSCI::Concavity_refinement_options copt;
       copt.steps = steps;
       copt.sigma = sigma;
       const MSCI::Concavity_refinement_result cres =
-        MSCI::refine_boundaries_by_concavity(mesh, mu_, kmin_, rc, clusters_, copt);
-      refined_levels = cres.refined_value;
+        MSCI::refine_boundaries_by_concavity(mesh, mu_, kmin_, clusters_, number_of_clusters_, copt);
+      stats_.boundaries = cres.boundaries;
       stats_.boundary_iterations = cres.iterations;
       stats_.boundaries_moved = cres.boundaries_moved;
+      MSCI::restore_cluster_count(mesh, area, number_of_clusters_, clusters_);
       stats_.seconds_boundary_refinement = watch.lap();
-      MSCI::adjust_cluster_count(mesh, mu_, area, K, clusters_);
-      stats_.seconds_cluster_count += watch.lap();
     } else {
       clusters_ = unrefined_;
     }
-    number_of_clusters_ = MSCI::renumber_clusters(clusters_);
 
     std::vector<std::size_t> concavity_refined;
     if(refine && frames != nullptr) {
@@ -458,16 +476,19 @@ private:
 
     // E(Pi) is relative to frame 0's size: undefined (NaN) for a single-point frame 0
     if(frames != nullptr && !(MSC::bounding_box_diagonal(*frames, 0) > 0)) {
-      stats_.error_unrefined = stats_.error_refined = stats_.error_concavity_refined =
+      stats_.error_reeb_graph = stats_.error_unrefined = stats_.error_refined = stats_.error_concavity_refined =
         std::numeric_limits<double>::quiet_NaN();
     } else if(frames != nullptr) {
+      std::vector<std::size_t> reeb_nodes = rc.node_of_vertex;
+      MSCI::make_clusters_connected(mesh, reeb_nodes);
+      stats_.error_reeb_graph = MSC::motion_compensation_error(*frames, reeb_nodes);
       stats_.error_unrefined = MSC::motion_compensation_error(*frames, unrefined_);
       stats_.error_refined = MSC::motion_compensation_error(*frames, clusters_);
       if(refine) stats_.error_concavity_refined = MSC::motion_compensation_error(*frames, concavity_refined);
       stats_.seconds_errors = watch.lap();
     }
 
-    graph_ = Reeb_graph(rc, refined_levels, [this](std::size_t i) { return vertices_[i]; });
+    graph_ = Reeb_graph(rc, [this](std::size_t i) { return vertices_[i]; });
     for(std::size_t p : feature_point_indices_) feature_points_.push_back(vertices_[p]);
   }
 

@@ -71,22 +71,25 @@ def read_bd(results):
 
 def read_segmentation(results):
     rows = []
-    pat = re.compile(r"^(\w+)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+) \|\s+(\S+)\s+(\S+)\s+(\S+) \|\s+(\d+)\s+(\d+) \|"
-                     r"\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)")
+    # benchmark_segmentation: sequence V F C K | E(Reeb) E(Pi_0) E(conc.) E(Pi) | conc. Pi/Pi_0 |
+    # paper drop | moved m.it | eigen geom motion geo-only
+    pat = re.compile(r"^(\w+)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+) \|\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+) \|"
+                     r"\s+\S+\s+\S+ \|\s+\S+\s+\S+ \|\s+(\d+)/(\d+)\s+(\d+) \|\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)")
     for line in open(os.path.join(results, "segmentation.log")):
         m = pat.match(line)
         if m:
             g = m.groups()
             rows.append({"sequence": g[0], "V": int(g[1]), "F": int(g[2]), "components": int(g[3]), "K": int(g[4]),
-                         "E0": float(g[5]), "Ec": float(g[6]), "E": float(g[7]), "boundary_iterations": int(g[8]),
-                         "motion_iterations": int(g[9]), "seconds_total": float(g[13])})
+                         "Ereeb": float(g[5]), "E0": float(g[6]), "Ec": float(g[7]), "E": float(g[8]),
+                         "boundaries_moved": int(g[9]), "boundaries": int(g[10]), "motion_iterations": int(g[11]),
+                         "seconds_total": float(g[13]) + float(g[14])})
     with open(os.path.join(results, "segmentation.csv"), "w") as out:
-        out.write("sequence,V,F,components,K,E_unrefined,E_concavity_refined,E_refined,boundary_iterations,"
-                  "motion_iterations,seconds_total\n")
+        out.write("sequence,V,F,components,K,E_reeb_graph,E_unrefined,E_concavity_refined,E_refined,boundaries_moved,"
+                  "boundaries,motion_iterations,seconds_total\n")
         for r in rows:
-            out.write("%s,%d,%d,%d,%d,%.6g,%.6g,%.6g,%d,%d,%.4g\n" % (
-                r["sequence"], r["V"], r["F"], r["components"], r["K"], r["E0"], r["Ec"], r["E"],
-                r["boundary_iterations"], r["motion_iterations"], r["seconds_total"]))
+            out.write("%s,%d,%d,%d,%d,%.6g,%.6g,%.6g,%.6g,%d,%d,%d,%.4g\n" % (
+                r["sequence"], r["V"], r["F"], r["components"], r["K"], r["Ereeb"], r["E0"], r["Ec"], r["E"],
+                r["boundaries_moved"], r["boundaries"], r["motion_iterations"], r["seconds_total"]))
     return rows
 
 
@@ -523,16 +526,16 @@ def page(args, rd_rows, methods, bd, seg, rmse, v_rows, f_rows, published):
     w("\\section msc_results_table1 Segmentation error (the paper's Table 1)")
     w("")
     w("\\f$E(\\Pi_0)\\f$ is the motion-compensation error of the unrefined segmentation and \\f$E(\\Pi)\\f$ the")
-    w("one after refinement (\\f$K = 30\\f$, `benchmark_segmentation`); iterations = concavity-descent steps")
-    w("+ motion-aware sweeps.")
+    w("one after refinement (\\f$K = 30\\f$, `benchmark_segmentation`); ours: boundaries moved by the concavity")
+    w("step + motion-aware sweeps; the stage-by-stage table is in the segmentation chapter.")
     w("")
-    w("| sequence | V | F | E(Π₀) ours | iterations ours | E(Π) ours | E(Π₀) paper | iterations paper | E(Π) paper | reduction ours | reduction paper |")
+    w("| sequence | V | F | E(Π₀) ours | moved + sweeps ours | E(Π) ours | E(Π₀) paper | iterations paper | E(Π) paper | reduction ours | reduction paper |")
     w("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in seg:
         p = PAPER_TABLE1.get(r["sequence"])
         red = 100 * (1 - r["E"] / r["E0"]) if r["E0"] > 0 else float("nan")
         w("| %s | %d | %d | %s | %d + %d | %s | %s | %s | %s | %s %% | %s |" % (
-            r["sequence"], r["V"], r["F"], fmt(r["E0"]), r["boundary_iterations"], r["motion_iterations"], fmt(r["E"]),
+            r["sequence"], r["V"], r["F"], fmt(r["E0"]), r["boundaries_moved"], r["motion_iterations"], fmt(r["E"]),
             p[0] if p else "-", p[1] if p else "-", p[2] if p else "-", fmt(red, 2),
             ("%.0f %%" % (100 * (1 - p[2] / p[0]))) if p else "-"))
     w("")

@@ -83,6 +83,26 @@ MSC_TEST_CASE("metrics/mismatch_is_rejected")
   MSC_CHECK_THROWS(MSC::motion_compensation_error(a, {0, 1}), MSC::Invalid_input_error, "2 entries for 4 vertices");
 }
 
+MSC_TEST_CASE("metrics/partition_agreement")
+{
+  // the same partition under other names agrees everywhere
+  const std::vector<std::size_t> a = {0, 0, 0, 1, 1, 2, 2, 2, 2, 2};
+  const std::vector<std::size_t> renamed = {7, 7, 7, 3, 3, 5, 5, 5, 5, 5};
+  MSC_CHECK(MSC::partition_agreement(a, renamed) == 1.0);
+  // one vertex moved from cluster 2 to cluster 1: 9 of 10
+  std::vector<std::size_t> moved = a;
+  moved[5] = 1;
+  MSC_CHECK(std::abs(MSC::partition_agreement(a, moved) - 0.9) < 1e-15);
+  // every vertex its own cluster against one cluster: one vertex is matched
+  const std::vector<std::size_t> singletons = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
+  MSC_CHECK(std::abs(MSC::partition_agreement(std::vector<std::size_t>(10, 0), singletons) - 0.1) < 1e-15);
+  // matching is one to one: two clusters of b cannot both take cluster 0 of a
+  MSC_CHECK(std::abs(MSC::partition_agreement({0, 0, 0, 0}, {1, 1, 2, 2}) - 0.5) < 1e-15);
+  bool thrown = false;
+  try { MSC::partition_agreement(a, {0, 1}); } catch(const MSC::Invalid_input_error&) { thrown = true; }
+  MSC_CHECK(thrown);
+}
+
 MSC_TEST_CASE("metrics/motion_compensation_error")
 {
   // Two clusters of the sample, each moved by its own random affine map per frame: E = 0.

@@ -142,24 +142,6 @@ bool clusters_connected(const Mesh& m, const std::vector<std::size_t>& label, st
   return true;
 }
 
-// Fraction of vertices on which two labellings agree after a greedy one-to-one matching of
-// their clusters by overlap (a lower bound on the best matching's agreement).
-double agreement(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b)
-{
-  std::map<std::pair<std::size_t, std::size_t>, std::size_t> overlap;
-  for(std::size_t v = 0; v < a.size(); ++v) ++overlap[std::make_pair(a[v], b[v])];
-  std::vector<std::pair<std::size_t, std::pair<std::size_t, std::size_t> > > pairs;
-  for(const auto& o : overlap) pairs.push_back(std::make_pair(o.second, o.first));
-  std::sort(pairs.rbegin(), pairs.rend());
-  std::set<std::size_t> used_a, used_b;
-  std::size_t agree = 0;
-  for(const auto& p : pairs) {
-    if(used_a.count(p.second.first) || used_b.count(p.second.second)) continue;
-    used_a.insert(p.second.first); used_b.insert(p.second.second);
-    agree += p.first;
-  }
-  return double(agree) / double(a.size());
-}
 
 // The vertex nearest to each limb tip.
 std::vector<Vertex> limb_tips(const Mesh& m, const Vector& offset = Vector(0, 0, 0))
@@ -173,6 +155,69 @@ std::vector<Vertex> limb_tips(const Mesh& m, const Vector& offset = Vector(0, 0,
     tips.push_back(best);
   }
   return tips;
+}
+
+
+// Two blobs joined along a concave crease: the surface of revolution about the x axis of
+// r(x) = max(r1(x), r2(x)), a long ellipsoid r1 over [0, 3] and a ball r2 of radius 0.8
+// centred at x = 3.5, which meet at x = `crease` (the ring there is a mesh ring). Rings
+// are spaced `step` apart along x (finer at the tips), `around` vertices each.
+struct Two_blobs
+{
+  Mesh mesh;
+  double crease = 0, step = 0;
+};
+Two_blobs make_two_blobs(double step = 0.05, int around = 48)
+{
+  auto r1 = [](double x) { const double u = (x - 1.5) / 1.5; return u * u < 1 ? 1.0 * std::sqrt(1 - u * u) : 0.0; };
+  auto r2 = [](double x) { const double u = (x - 3.5) / 0.8; return u * u < 1 ? 0.8 * std::sqrt(1 - u * u) : 0.0; };
+  Two_blobs b;
+  b.step = step;
+  double lo = 2.7, hi = 3.0; // r1 - r2 changes sign once in there
+  for(int i = 0; i < 100; ++i) { const double mid = (lo + hi) / 2; (r1(mid) > r2(mid) ? lo : hi) = mid; }
+  b.crease = (lo + hi) / 2;
+  // ring abscissae: from both tips towards the crease, then exactly at it
+  std::vector<double> xs;
+  auto add_span = [&](double a, double z, bool include_end) {
+    const int n = std::max(1, int(std::ceil((z - a) / step)));
+    for(int i = 1; i < n + (include_end ? 1 : 0); ++i) xs.push_back(a + (z - a) * i / n);
+  };
+  add_span(0.0, b.crease, true);
+  add_span(b.crease, 4.3, false);
+  std::vector<Point> pts;
+  std::vector<std::vector<std::size_t> > faces;
+  pts.push_back(Point(0, 0, 0));
+  for(double x : xs) {
+    const double r = std::max(r1(x), r2(x));
+    for(int k = 0; k < around; ++k) {
+      const double a = 2 * pi * (k + 0.5 * (pts.size() / around % 2)) / around;
+      pts.push_back(Point(x, r * std::cos(a), r * std::sin(a)));
+    }
+  }
+  pts.push_back(Point(4.3, 0, 0));
+  const std::size_t rings = xs.size(), last = pts.size() - 1;
+  auto at = [&](std::size_t ring, int k) { return 1 + ring * around + std::size_t((k + around) % around); };
+  for(int k = 0; k < around; ++k) faces.push_back({0, at(0, k + 1), at(0, k)});
+  for(std::size_t i = 0; i + 1 < rings; ++i)
+    for(int k = 0; k < around; ++k) {
+      faces.push_back({at(i, k), at(i, k + 1), at(i + 1, k)});
+      faces.push_back({at(i, k + 1), at(i + 1, k + 1), at(i + 1, k)});
+    }
+  for(int k = 0; k < around; ++k) faces.push_back({last, at(rings - 1, k), at(rings - 1, k + 1)});
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, faces, b.mesh);
+  return b;
+}
+
+// Mean |x - crease| over the edges between two clusters.
+double boundary_offset(const Mesh& m, const std::vector<std::size_t>& label, double crease)
+{
+  double sum = 0; std::size_t n = 0;
+  for(auto e : edges(m)) {
+    const Vertex a = source(halfedge(e, m), m), b = target(halfedge(e, m), m);
+    if(label[a] == label[b]) continue;
+    sum += std::abs((m.point(a).x() + m.point(b).x()) / 2 - crease); ++n;
+  }
+  return n ? sum / double(n) : std::numeric_limits<double>::infinity();
 }
 
 const Mesh& body()
@@ -300,6 +345,41 @@ MSC_TEST_CASE("segmentation/limbs_in_different_clusters")
   }
 }
 
+MSC_TEST_CASE("segmentation/concavity_refinement_finds_the_crease")
+{
+  // Two blobs meeting along a concave crease, cut in two by the level set x = 2.2 of the
+  // function x (monotone along the shape, so its level sets are the rings): the concavity
+  // refinement (eq. 2) must move the boundary onto the crease, 0.64 away, within two ring
+  // steps; the boundary at x = 2.2 itself is farther than that.
+  const Two_blobs b = make_two_blobs();
+  MSC_CHECK(is_closed(b.mesh) && num_vertices(b.mesh) > 1000);
+  typedef CGAL::Heat_kernel_diffusion_distance_3<Mesh> Diffusion_distance;
+  const auto indexed = Diffusion_distance::make_indexed_mesh(b.mesh, CGAL::parameters::default_values(), "test", true);
+  const std::size_t V = indexed->number_of_vertices();
+  std::vector<double> f(V);
+  std::vector<std::size_t> label(V);
+  for(std::size_t v = 0; v < V; ++v) { f[v] = indexed->points[v][0]; label[v] = f[v] < 2.2 ? 0 : 1; }
+  const std::vector<std::size_t> before = label;
+  const std::vector<double> kmin = MSCI::principal_curvatures(*indexed).k_min;
+  const MSCI::Concavity_refinement_result r = MSCI::refine_boundaries_by_concavity(*indexed, f, kmin, label, 2);
+  auto offset = [&](const std::vector<std::size_t>& l) { // mean |x - crease| over the boundary edges
+    double sum = 0; std::size_t n = 0;
+    for(const auto& e : indexed->edges)
+      if(l[e[0]] != l[e[1]]) { sum += std::abs((f[e[0]] + f[e[1]]) / 2 - b.crease); ++n; }
+    return sum / double(n);
+  };
+  std::cout << "  crease at x = " << b.crease << ": boundary " << offset(before) / b.step << " ring steps off before, "
+            << offset(label) / b.step << " after (" << r.boundaries_moved << " of " << r.boundaries << " moved)" << std::endl;
+  MSC_CHECK(r.boundaries == 1 && r.boundaries_moved == 1);
+  MSC_CHECK(offset(before) > 2 * b.step);
+  MSC_CHECK(offset(label) <= 2 * b.step);
+  // the whole segmentation into two clusters: where its boundary lands (printed)
+  const Segmentation two(b.mesh, MSC::parameters::number_of_clusters(2u));
+  std::cout << "  Reeb_graph_segmentation, K = 2: boundary " << boundary_offset(b.mesh, two.unrefined_cluster_of_vertex(), b.crease) / b.step
+            << " ring steps off the crease unrefined, " << boundary_offset(b.mesh, two.cluster_of_vertex(), b.crease) / b.step
+            << " refined" << std::endl;
+}
+
 MSC_TEST_CASE("segmentation/K_honoured_and_clusters_connected")
 {
   const Mesh& m = body();
@@ -326,7 +406,7 @@ MSC_TEST_CASE("segmentation/two_poses_agree")
   // nearly flat, is cut differently in the two poses: see the user manual.)
   const Segmentation a(m, MSC::parameters::number_of_clusters(6u));
   const Segmentation b(p, MSC::parameters::number_of_clusters(6u));
-  const double agree = agreement(a.cluster_of_vertex(), b.cluster_of_vertex());
+  const double agree = MSC::partition_agreement(a.cluster_of_vertex(), b.cluster_of_vertex());
   std::cout << "  K = 6: poses agree on " << 100 * agree << "% of vertices" << std::endl;
   MSC_CHECK(agree >= 0.9);
   // the feature points are the same limb tips in both poses
@@ -589,9 +669,19 @@ MSC_TEST_CASE("data/dance_two_frames_agree")
   const Segmentation sa(a, np);
   const Segmentation sb(b, np);
   MSC_CHECK(sa.number_of_clusters() == 10 && sb.number_of_clusters() == 10);
-  const double agree = agreement(sa.cluster_of_vertex(), sb.cluster_of_vertex());
+  const double agree = MSC::partition_agreement(sa.cluster_of_vertex(), sb.cluster_of_vertex());
   std::cout << "  dance frames 0 and 100, K = 10: agree on " << 100 * agree << "% of vertices" << std::endl;
   MSC_CHECK(agree >= 0.9);
+  // K = 30, frames 0 and 120, default refinement: the target is 90 %, not met (83 %,
+  // user manual); the check is a floor well above what the Reeb nodes gave (64 %)
+  Mesh c = a;
+  i = 0;
+  for(Vertex v : vertices(c)) c.point(v) = seq.point<Point>(120, i++);
+  const Segmentation s0(a, MSC::parameters::number_of_clusters(30u));
+  const Segmentation s120(c, MSC::parameters::number_of_clusters(30u));
+  const double agree30 = MSC::partition_agreement(s0.cluster_of_vertex(), s120.cluster_of_vertex());
+  std::cout << "  dance frames 0 and 120, K = 30: agree on " << 100 * agree30 << "% of vertices (target 90%)" << std::endl;
+  MSC_CHECK(agree30 >= 0.8);
 }
 
 MSC_TEST_MAIN()

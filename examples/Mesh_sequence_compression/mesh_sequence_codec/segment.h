@@ -142,8 +142,13 @@ inline int run_segment(int argc, char** argv)
     out["eigenpairs"] = s.eigenpairs;
     out["reeb_nodes"] = s.reeb_nodes;
     out["reeb_edges"] = s.reeb_edges;
+    out["reeb_arcs"] = s.reeb_arcs;
+    out["thin_arcs_merged"] = s.thin_arcs_merged;
+    out["boundaries"] = s.boundaries;
+    out["boundaries_moved"] = s.boundaries_moved;
     out["boundary_iterations"] = s.boundary_iterations;
     if(with_frames) {
+      out["E_reeb_graph"] = s.error_reeb_graph;
       out["E_unrefined"] = s.error_unrefined;
       if(!no_refine) out["E_concavity_refined"] = s.error_concavity_refined;
       out["E_refined"] = s.error_refined;
@@ -162,10 +167,13 @@ inline int run_segment(int argc, char** argv)
     } else if(!quiet) {
       std::cout << "clusters: " << seg.number_of_clusters() << " (components: " << s.components << ")\n"
                 << "feature points: " << fp.size() << "\n"
-                << "Reeb graph: " << s.reeb_nodes << " nodes, " << s.reeb_edges << " edges; "
-                << s.boundaries_moved << " boundaries moved in " << s.boundary_iterations << " concavity steps\n";
+                << "Reeb graph: " << s.reeb_nodes << " nodes, " << s.reeb_edges << " edges, " << s.reeb_arcs
+                << " arcs (" << s.thin_arcs_merged << " thin ones merged); concavity: " << s.boundaries_moved << " of "
+                << s.boundaries << " boundaries moved (" << s.boundary_iterations << " levels tried)\n";
       if(with_frames)
-        std::cout << "E(Pi0) = " << s.error_unrefined << " (unrefined)\n"
+        std::cout << "E(Reeb nodes) = " << s.error_reeb_graph << "\n"
+                  << "E(Pi0) = " << s.error_unrefined << " (unrefined)\n"
+                  << "E(concavity refinement alone) = " << s.error_concavity_refined << "\n"
                   << "E(Pi)  = " << s.error_refined << " (refined, " << s.motion_iterations << " iterations)\n";
       std::cout << "seconds: " << seconds << " (eigenpairs " << s.seconds_eigenpairs << ")\n";
     }

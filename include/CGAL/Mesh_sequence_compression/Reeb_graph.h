@@ -58,9 +58,6 @@ public:
     std::size_t upper;
     /// the level \f$\mu_c\f$ separating the two nodes (the bound between their intervals)
     double critical_value;
-    /// the level the boundary was moved to by the concavity refinement (eq. 2), equal to
-    /// `critical_value` when it did not move or refinement was off
-    double refined_value;
   };
 
   /// creates an empty graph.
@@ -97,7 +94,7 @@ public:
 
   /// \cond SKIP_IN_MANUAL
   template <typename VertexOfIndex>
-  Reeb_graph(const internal::Reeb_construction& rc, const std::vector<double>& refined, VertexOfIndex vertex_of_index)
+  Reeb_graph(const internal::Reeb_construction& rc, VertexOfIndex vertex_of_index)
     : node_of_vertex_(rc.node_of_vertex), initial_intervals_(rc.initial_intervals), merged_intervals_(rc.merged_intervals)
   {
     for(const auto& n : rc.nodes) {
@@ -107,8 +104,7 @@ public:
       nodes_.push_back(std::move(node));
     }
     for(std::size_t e = 0; e < rc.edges.size(); ++e)
-      edges_.push_back({rc.edges[e].lower, rc.edges[e].upper, rc.edges[e].critical_value,
-                        e < refined.size() ? refined[e] : rc.edges[e].critical_value});
+      edges_.push_back({rc.edges[e].lower, rc.edges[e].upper, rc.edges[e].critical_value});
   }
   /// \endcond
 

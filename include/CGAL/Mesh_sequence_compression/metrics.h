@@ -17,6 +17,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -169,6 +171,33 @@ inline double bpvf_without_frame0(std::uint64_t total_bits, std::uint64_t frame0
 {
   CGAL_precondition(number_of_vertices > 0 && number_of_frames > 1 && frame0_bits <= total_bits);
   return double(total_bits - frame0_bits) / (double(number_of_vertices) * double(number_of_frames - 1));
+}
+
+/// \ingroup PkgMeshSequenceCompressionRef
+/// returns the fraction of vertices on which two partitions of the same vertices agree once
+/// their clusters are matched one to one, greedily by decreasing overlap (a lower bound on
+/// the agreement of the best matching); 1 for the same partition up to the names of the
+/// clusters. Used to compare the segmentations of one mesh in two poses.
+/// \throws Invalid_input_error if the partitions differ in size or are empty.
+inline double partition_agreement(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b)
+{
+  if(a.size() != b.size() || a.empty())
+    throw Invalid_input_error("partition_agreement: partitions of " + std::to_string(a.size()) + " and "
+                              + std::to_string(b.size()) + " vertices");
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> overlap;
+  for(std::size_t v = 0; v < a.size(); ++v) ++overlap[std::make_pair(a[v], b[v])];
+  std::vector<std::pair<std::size_t, std::pair<std::size_t, std::size_t> > > pairs;
+  for(const auto& o : overlap) pairs.push_back(std::make_pair(o.second, o.first));
+  std::sort(pairs.rbegin(), pairs.rend()); // largest overlap first, ties by the larger labels
+  std::set<std::size_t> used_a, used_b;
+  std::size_t agree = 0;
+  for(const auto& p : pairs) {
+    if(used_a.count(p.second.first) || used_b.count(p.second.second)) continue;
+    used_a.insert(p.second.first);
+    used_b.insert(p.second.second);
+    agree += p.first;
+  }
+  return double(agree) / double(a.size());
 }
 
 /// \ingroup PkgMeshSequenceCompressionRef

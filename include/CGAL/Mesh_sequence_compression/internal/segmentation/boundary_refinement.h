@@ -1,23 +1,24 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Boundary refinement of the Reeb-graph segmentation by concavity (eq. 2 of Hachani et
-// al.): each boundary between two Reeb nodes is a level set mu = mu_c; it is moved to a
-// nearby level mu' whose level curve runs along the most concave part of the surface, the
-// concavity of a curve being the arc-length mean of its K_min profile (smoothed by a
-// Gaussian along normalised arc length first, which leaves a mean unchanged).
+// Boundary refinement of the segmentation by concavity (eq. 2 of Hachani et al.): a
+// boundary between two clusters that is a level set mu = mu_c moves to the nearby level mu'
+// whose level curve runs along a concave crease, the concavity of a curve being a low
+// quantile of its K_min profile smoothed by a Gaussian along normalised arc length.
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SEGMENTATION_BOUNDARY_REFINEMENT_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SEGMENTATION_BOUNDARY_REFINEMENT_H
 
-#include <CGAL/Mesh_sequence_compression/internal/segmentation/reeb_graph_construction.h>
 #include <CGAL/Mesh_sequence_compression/internal/segmentation/segmentation_defaults.h>
 #include <CGAL/Mesh_sequence_compression/internal/mesh/indexed_mesh.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -29,33 +30,33 @@ namespace internal {
 struct Concavity_refinement_options
 {
   std::size_t steps = Segmentation_defaults::number_of_refinement_steps; // candidate levels on each side of mu_c
-  double window = 0.5;          // half-width of the search window, in widths of the narrower node
+  double window = 0.5;          // half-width of the search window, in ranges of mu of the smaller cluster
   double sigma = Segmentation_defaults::concavity_smoothing;            // Gaussian width, in normalised arc length
-  std::size_t max_shrinks = 4;  // window halvings allowed to isolate a boundary
+  double quantile = 0.5;              // the profile's quantile taken as the curve's concavity (0: its minimum)
 };
 
 struct Concavity_refinement_result
 {
-  std::size_t iterations = 0;        // descent steps, summed over the boundaries
+  std::size_t boundaries = 0;        // boundaries between clusters that are level sets of mu
+  std::size_t iterations = 0;        // candidate levels evaluated, over all boundaries
   std::size_t boundaries_moved = 0;
-  std::vector<double> refined_value; // per Reeb edge: the level it ended at (mu_c if unmoved)
 };
 
-// E_concave(mu') of one boundary region: the level curve mu = mu' through the triangles
-// of `region` (all three vertices in the region), the longest of its chains as the
-// boundary profile c(t), t in [0, 1] its normalised arc length, K_min linearly
-// interpolated along it, convolved with G_sigma(t) (circularly for a closed curve), and
-// the mean of the result over t. +infinity when the level misses the region.
-// The paper's "min" of eq. 2 is read as the minimisation over mu'; we also tried the
-// minimum over t of the smoothed profile (one deep concave spot suffices), which made the
-// motion-compensation error E worse than no refinement on Cow and Dance, whereas the mean
-// (a concavity that runs around the limb) lowered it on Cow and left Dance unchanged.
+// The concavity of the level curve mu = level through the triangles of a region (all three
+// vertices in the region): the longest chain of the level curve is the boundary profile
+// c(t), t in [0, 1] its normalised arc length, K_min linearly interpolated along it and
+// convolved with G_sigma(t) (circularly for a closed curve), and the arc-length weighted
+// `quantile` of the result. Eq. 2 takes the minimum of the smoothed profile (`quantile` 0);
+// the default, the median, asks half the curve to be that concave, which a level curve
+// merely touching a crease at one end is not. Both find the crease of the test shape; on
+// Dance at K = 30 the minimum moved 4 boundaries and the median 1, and two poses agreed
+// on 76 % and 83 % of the vertices (user manual). +infinity when the level misses the region.
 class Concavity_energy
 {
 public:
   Concavity_energy(const Indexed_mesh& m, const std::vector<double>& mu, const std::vector<double>& kmin,
-                   double sigma)
-    : m_(m), mu_(mu), kmin_(kmin), sigma_(sigma), in_region_(m.number_of_vertices(), 0),
+                   double sigma, double quantile)
+    : m_(m), mu_(mu), kmin_(kmin), sigma_(sigma), quantile_(quantile), in_region_(m.number_of_vertices(), 0),
       slot_of_edge_(m.edges.size(), std::size_t(-1))
   {}
 
@@ -74,8 +75,12 @@ public:
     std::sort(triangles_.begin(), triangles_.end());
   }
 
+  // the length of the profile of the last call
+  double length() const { return length_; }
+
   double operator()(double level)
   {
+    const double none = std::numeric_limits<double>::infinity();
     // segments of the level curve, one per crossed triangle, between crossed edges
     std::vector<std::size_t> crossed; // edges
     std::vector<std::array<std::size_t, 2> > segments; // slots of crossed edges
@@ -132,7 +137,8 @@ public:
     for(std::size_t s = 0; s < segments.size(); ++s)
       if(!used[s]) walk(s, segments[s][0]);
     const std::size_t n = best_chain.size();
-    if(n < 3 || !(best_length > 0)) return std::numeric_limits<double>::infinity();
+    length_ = 0;
+    if(n < 3 || !(best_length > 0)) return none;
 
     // arc length positions and lengths attached to each point (half of each side)
     std::vector<double> pos(n, 0.0), weight(n, 0.0);
@@ -145,7 +151,8 @@ public:
       const double d = Indexed_mesh::distance(point[best_chain[n - 1]], point[best_chain[0]]);
       weight[n - 1] += d / 2; weight[0] += d / 2;
     }
-    double energy = 0;
+    // the smoothed profile, then its arc-length weighted quantile
+    std::vector<std::pair<double, double> > smoothed(n); // (value, weight)
     for(std::size_t i = 0; i < n; ++i) {
       double num = 0, den = 0;
       for(std::size_t j = 0; j < n; ++j) {
@@ -155,108 +162,159 @@ public:
         num += w * curvature[best_chain[j]];
         den += w;
       }
-      if(den > 0) energy += weight[i] * (num / den) / best_length;
+      smoothed[i] = std::make_pair(den > 0 ? num / den : curvature[best_chain[i]], weight[i]);
     }
-    return energy;
+    std::sort(smoothed.begin(), smoothed.end());
+    double total = 0;
+    for(const auto& s : smoothed) total += s.second;
+    double acc = 0;
+    for(const auto& s : smoothed) {
+      acc += s.second;
+      if(acc >= quantile_ * total) { length_ = best_length; return s.first; }
+    }
+    length_ = best_length;
+    return smoothed.back().first;
   }
 
 private:
   const Indexed_mesh& m_;
   const std::vector<double>& mu_;
   const std::vector<double>& kmin_;
-  double sigma_;
+  double sigma_, quantile_, length_ = 0;
   std::vector<char> in_region_;
   std::vector<std::size_t> region_, triangles_, slot_of_edge_;
 };
 
-// Moves each boundary of `label` (initially the Reeb nodes) between the nodes of a Reeb
-// edge (A below, B above, at level mu_c).
+// Moves the boundaries of the clusters `label` (connected, ids in [0, n)) to concave creases.
 //
-// The boundary region R: vertices labelled A or B, with mu within [mu_c - d, mu_c + d],
-// connected to the A-B interface; d = `window` times the narrower node's interval width.
-// A region touching a third label would let a move disturb another boundary: d is halved
-// (up to `max_shrinks` times) and the boundary left alone if that does not isolate it.
-// Candidate levels mu_c + j h, h = d / steps, |j| <= steps. Starting at j = 0, the search
-// steps to the neighbouring candidate of lower energy while one is lower (a descent to
-// the local minimum of E_concave nearest to mu_c, which is what the paper asks: the optimum
-// near the critical value). Each step is an iteration.
-// (E is the mean concavity, so lower is more concave.) The vertices of R are then
-// relabelled: A below mu', B from mu' up.
+// A boundary between clusters A and B is refined when it is a level set of mu: at least
+// 90 % of its mesh edges rise from the same side (A, say) to the other (boundaries drawn by
+// the Reeb graph and by the slabs of the adjustment to K are; one left by a merge may not
+// be). Its level mu_c is the median of the midpoints of those edges.
+//
+// The boundary region R: vertices of A or B with mu in [mu_c - 5d/4, mu_c + 5d/4], connected
+// to the boundary; d = `window` times the smaller of the two clusters' ranges of mu. (Final
+// boundaries end where three clusters meet, so R may touch a third cluster; only A and B
+// are relabelled.) Candidate levels mu_c + j h, h = d / steps,
+// |j| <= steps, each an iteration; the most concave one is taken (energies within 1 % of
+// their spread over the candidates tie, and the nearest to mu_c wins) if it is a crease:
+// more concave than mu_c by more than that tolerance, and with a concavity below -2 pi / L,
+// L the length of its profile, i.e. the surface bends inwards across the curve more sharply
+// than the curve turns around the limb (a cylinder of radius r has L = 2 pi r). A boundary
+// with no crease within reach keeps its place: moving boundaries onto mere shallow concavities
+// made E after this step alone worse on Cow and Horse, and made the partition depend on the
+// pose and on the rounding of the input (see the user manual). The vertices of R are relabelled: A below mu', B from mu' up; a piece
+// this cuts off a cluster is given back by restore_cluster_count().
 inline Concavity_refinement_result
-refine_boundaries_by_concavity(const Indexed_mesh& m, const std::vector<double>& mu,
-                               const std::vector<double>& kmin, const Reeb_construction& graph,
-                               std::vector<std::size_t>& label,
+refine_boundaries_by_concavity(const Indexed_mesh& m, const std::vector<double>& mu, const std::vector<double>& kmin,
+                               std::vector<std::size_t>& label, std::size_t n,
                                const Concavity_refinement_options& opt = Concavity_refinement_options())
 {
   Concavity_refinement_result result;
-  Concavity_energy energy(m, mu, kmin, opt.sigma);
+  if(opt.steps == 0) return result;
+  Concavity_energy energy(m, mu, kmin, opt.sigma, opt.quantile);
   const std::size_t V = m.number_of_vertices();
   std::vector<std::size_t> stamp(V, std::size_t(-1));
-  for(std::size_t e = 0; e < graph.edges.size(); ++e) {
-    const auto& edge = graph.edges[e];
-    const std::size_t A = edge.lower, B = edge.upper;
-    const double c = edge.critical_value;
-    result.refined_value.push_back(c);
-    const double width = (std::min)(graph.nodes[A].mu_max - graph.nodes[A].mu_min,
-                                     graph.nodes[B].mu_max - graph.nodes[B].mu_min);
+  std::size_t stamp_counter = 0;
+
+  // the boundaries, as pairs of clusters in increasing order
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> pairs;
+  for(const auto& e : m.edges) {
+    const std::size_t a = label[e[0]], b = label[e[1]];
+    if(a != b) ++pairs[std::make_pair((std::min)(a, b), (std::max)(a, b))];
+  }
+  std::vector<double> c_lo(n, std::numeric_limits<double>::infinity()), c_hi(n, -std::numeric_limits<double>::infinity());
+  // the vertices each cluster has or had (filtered by the current label when read), so that
+  // a boundary is found in time proportional to its two clusters, not to the mesh
+  std::vector<std::vector<std::size_t> > members(n);
+  for(std::size_t v = 0; v < V; ++v) {
+    c_lo[label[v]] = (std::min)(c_lo[label[v]], mu[v]);
+    c_hi[label[v]] = (std::max)(c_hi[label[v]], mu[v]);
+    members[label[v]].push_back(v);
+  }
+
+  for(const auto& pair : pairs) {
+    // the boundary as it is now (earlier moves may have changed it)
+    std::size_t A = pair.first.first, B = pair.first.second;
+    std::size_t rising = 0, falling = 0;
+    std::vector<double> midpoints;
     std::vector<std::size_t> seeds;
-    for(std::size_t v = 0; v < V; ++v) {
-      if(label[v] != A && label[v] != B) continue;
-      const std::size_t other = label[v] == A ? B : A;
-      for(const std::uint32_t* it = m.vertex_vertices.begin(v); it != m.vertex_vertices.end(v); ++it)
-        if(label[*it] == other) { seeds.push_back(v); break; }
-    }
-    if(seeds.empty()) continue;
-    double d = opt.window * width;
-    std::vector<std::size_t> region;
-    bool isolated = false;
-    for(std::size_t shrink = 0; shrink <= opt.max_shrinks && !isolated; ++shrink, d /= 2) {
-      const std::size_t tag = e * (opt.max_shrinks + 1) + shrink;
-      region.clear();
-      for(std::size_t v : seeds) { stamp[v] = tag; region.push_back(v); }
-      for(std::size_t i = 0; i < region.size(); ++i)
-        for(const std::uint32_t* it = m.vertex_vertices.begin(region[i]); it != m.vertex_vertices.end(region[i]); ++it) {
-          const std::size_t u = *it;
-          if(stamp[u] == tag || (label[u] != A && label[u] != B) || mu[u] < c - d || mu[u] > c + d) continue;
-          stamp[u] = tag;
-          region.push_back(u);
-        }
-      isolated = true;
-      for(std::size_t v : region) {
-        for(const std::uint32_t* it = m.vertex_vertices.begin(v); it != m.vertex_vertices.end(v); ++it)
-          if(label[*it] != A && label[*it] != B) { isolated = false; break; }
-        if(!isolated) break;
+    std::vector<std::size_t>& of_A = members[A];
+    of_A.erase(std::remove_if(of_A.begin(), of_A.end(), [&](std::size_t v) { return label[v] != A; }), of_A.end());
+    std::sort(of_A.begin(), of_A.end());
+    of_A.erase(std::unique(of_A.begin(), of_A.end()), of_A.end());
+    for(std::size_t u : of_A) {
+      for(const std::uint32_t* it = m.vertex_vertices.begin(u); it != m.vertex_vertices.end(u); ++it) {
+        const std::size_t w = *it; // an edge from u in A to w in B
+        if(label[w] != B) continue;
+        if(mu[u] < mu[w]) ++rising; else if(mu[u] > mu[w]) ++falling;
+        midpoints.push_back(0.5 * (mu[u] + mu[w]));
+        seeds.push_back(u); seeds.push_back(w);
       }
-      if(isolated) break;
     }
-    if(!isolated || !(d > 0) || opt.steps == 0) continue; // no candidate level besides mu_c
+    if(midpoints.empty()) continue;
+    const std::size_t edges = midpoints.size();
+    if(10 * rising >= 9 * edges) {}
+    else if(10 * falling >= 9 * edges) std::swap(A, B); // A is the lower side
+    else continue;
+    ++result.boundaries;
+    std::nth_element(midpoints.begin(), midpoints.begin() + std::ptrdiff_t(edges / 2), midpoints.end());
+    const double c = midpoints[edges / 2];
+    std::sort(seeds.begin(), seeds.end());
+    seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+
+    double d = opt.window * (std::min)(c_hi[A] - c_lo[A], c_hi[B] - c_lo[B]);
+    if(!(d > 0)) continue;
+    // the band of A and B around the boundary
+    std::vector<std::size_t> region;
+    const std::size_t tag = stamp_counter++;
+    // (a margin of a quarter of d beyond the candidates keeps their level curves clear of
+    // the band's edge, where the eigensolver's rounding of mu decides membership)
+    const double band = 1.25 * d;
+    for(std::size_t v : seeds)
+      if(mu[v] >= c - band && mu[v] <= c + band) { stamp[v] = tag; region.push_back(v); }
+    for(std::size_t i = 0; i < region.size(); ++i)
+      for(const std::uint32_t* it = m.vertex_vertices.begin(region[i]); it != m.vertex_vertices.end(region[i]); ++it) {
+        const std::size_t u = *it;
+        if(stamp[u] == tag || (label[u] != A && label[u] != B) || mu[u] < c - band || mu[u] > c + band) continue;
+        stamp[u] = tag;
+        region.push_back(u);
+      }
     std::sort(region.begin(), region.end());
     energy.set_region(region);
     const double h = d / double(opt.steps);
     const long S = long(opt.steps);
-    long j = 0;
-    double current = energy(c);
-    if(!std::isfinite(current)) continue;
-    int direction = 0;
-    {
-      const double down = energy(c - h), up = energy(c + h);
-      if(down < current && down <= up) direction = -1;
-      else if(up < current) direction = 1;
+    // candidates in order of distance to mu_c: 0, -1, 1, -2, 2, ...
+    std::vector<std::pair<long, double> > candidates;
+    std::vector<double> lengths;
+    double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+    for(long k = 0; k <= 2 * S; ++k) {
+      const long j = (k % 2 == 0) ? k / 2 : -(k + 1) / 2;
+      const double e = energy(c + double(j) * h);
+      ++result.iterations;
+      candidates.emplace_back(j, e);
+      lengths.push_back(energy.length());
+      if(std::isfinite(e)) { lowest = (std::min)(lowest, e); highest = (std::max)(highest, e); }
     }
-    if(direction != 0) {
-      while(std::abs(j + direction) <= S) {
-        const double next = energy(c + double(j + direction) * h);
-        if(!(next < current)) break;
-        current = next;
-        j += direction;
-        ++result.iterations;
+    if(!std::isfinite(lowest)) continue;
+    // energies within 1 % of their spread are ties, won by the candidate nearest to mu_c: a
+    // rounding of the input (another unit, another origin) must not flip the choice
+    const double tie = 0.01 * (highest - lowest);
+    long best_j = 0;
+    double best = candidates.front().second, best_length = lengths.front();
+    for(std::size_t i = 0; i < candidates.size(); ++i)
+      if(candidates[i].second <= lowest + tie) {
+        best_j = candidates[i].first; best = candidates[i].second; best_length = lengths[i];
+        break;
       }
-    }
-    if(j == 0) continue;
-    const double level = c + double(j) * h;
-    result.refined_value.back() = level;
+    if(best_j == 0 || !(best < -tie) || !(best < candidates.front().second - tie)
+       || !(best * best_length < -2 * 3.14159265358979323846)) continue;
+    const double level = c + double(best_j) * h;
     ++result.boundaries_moved;
-    for(std::size_t v : region) label[v] = mu[v] < level ? A : B;
+    for(std::size_t v : region) {
+      const std::size_t k = mu[v] < level ? A : B;
+      if(label[v] != k) { label[v] = k; members[k].push_back(v); }
+    }
   }
   return result;
 }

@@ -173,13 +173,15 @@ struct Cluster_count_statistics
   std::size_t merges = 0;
 };
 
-// Brings the connected labelling `label` to exactly max(K, number of mesh components)
-// clusters.
+// Brings the labelling `label` (the Reeb arcs) to exactly max(K, number of mesh components)
+// connected clusters.
 //
-// Too few: the cluster of largest area that can be split is cut at the area-weighted
-// median level of mu (so the cut is a level set of mu, like the Reeb boundaries; inside a
-// limb it cuts across the limb); if mu is constant over it, at the median hop distance
-// from its highest-mu vertex. Repeated until there are at least K clusters.
+// Too few: K is apportioned among the clusters by area (largest remainders, at least one
+// part each), and a cluster of p > 1 parts is cut into p slabs of equal area along level
+// sets of mu (so the cuts are level sets, like the Reeb boundaries; inside a limb they cut
+// across it), or of the hop distance from its highest-mu vertex if mu is constant over it;
+// the connected pieces of a slab are clusters. If that still leaves fewer than K (slabs
+// that mu cannot separate), the largest cluster that can be is halved, until there are K.
 // Too many: the cluster of smallest area that has a neighbour is merged into the neighbour
 // it shares the most mesh edges with (ties: the smaller neighbour area, then the smaller
 // id). Repeated until there are K. Clusters of different mesh components are never
@@ -200,17 +202,6 @@ inline Cluster_count_statistics adjust_cluster_count(const Indexed_mesh& m, cons
     for(std::size_t v = 0; v < V; ++v) { a[label[v]] += area[v]; ++size[label[v]]; }
     return std::make_pair(a, size);
   };
-
-  // Topological noise first: nodes of thin intervals, a few vertices wide, exist or not
-  // depending on tiny changes of mu (another pose, another tessellation); clusters below
-  // 1/(4K) of the mean component area are merged away before the count is adjusted, so
-  // that the clusters that remain are the stable parts of the Reeb graph.
-  {
-    double total = 0;
-    for(double a : area) total += a;
-    const double min_area = total / double(m.number_of_components) / (4.0 * double(K));
-    while(n > m.number_of_components && merge_smallest_cluster(m, area, label, n, min_area)) { --n; ++stats.merges; }
-  }
 
   // Too few: K is apportioned among the clusters by area (largest remainders), and each
   // cluster given p > 1 parts is cut into p slabs of equal area along level sets of mu. An
@@ -283,6 +274,45 @@ inline Cluster_count_statistics adjust_cluster_count(const Indexed_mesh& m, cons
   while(n > target && merge_smallest_cluster(m, area, label, n, 0.0)) { --n; ++stats.merges; }
   renumber_clusters(label);
   return stats;
+}
+
+// After a relabelling of boundary bands (the concavity refinement), which can leave a
+// cluster in pieces: each cluster keeps its piece of largest area (ties: the piece of
+// smallest vertex), and every other piece joins the neighbouring cluster it shares the most
+// edges with (a kept piece; strays that touch only strays wait for the next round), until
+// each of the `n` clusters is connected again.
+inline void restore_cluster_count(const Indexed_mesh& m, const std::vector<double>& area, std::size_t n,
+                                  std::vector<std::size_t>& label)
+{
+  for(;;) {
+    std::vector<std::size_t> piece = label;
+    const std::size_t pieces = make_clusters_connected(m, piece);
+    if(pieces <= n) break;
+    std::vector<double> piece_area(pieces, 0.0);
+    std::vector<std::size_t> cluster_of(pieces, 0), kept(n, std::size_t(-1));
+    for(std::size_t v = 0; v < label.size(); ++v) { piece_area[piece[v]] += area[v]; cluster_of[piece[v]] = label[v]; }
+    for(std::size_t p = 0; p < pieces; ++p) { // pieces are numbered by smallest vertex
+      std::size_t& k = kept[cluster_of[p]];
+      if(k == std::size_t(-1) || piece_area[p] > piece_area[k]) k = p;
+    }
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> shared; // (stray piece, cluster)
+    for(const auto& e : m.edges) {
+      const std::size_t pa = piece[e[0]], pb = piece[e[1]];
+      if(pa == pb) continue;
+      // only towards kept pieces: two stray pieces next to each other would swap forever
+      if(kept[cluster_of[pa]] != pa && kept[cluster_of[pb]] == pb) ++shared[std::make_pair(pa, label[e[1]])];
+      if(kept[cluster_of[pb]] != pb && kept[cluster_of[pa]] == pa) ++shared[std::make_pair(pb, label[e[0]])];
+    }
+    std::vector<std::size_t> into(pieces, std::size_t(-1)), best(pieces, 0);
+    for(const auto& s : shared)
+      if(s.first.second != cluster_of[s.first.first] && s.second > best[s.first.first]) {
+        best[s.first.first] = s.second; into[s.first.first] = s.first.second;
+      }
+    bool moved = false;
+    for(std::size_t v = 0; v < label.size(); ++v)
+      if(into[piece[v]] != std::size_t(-1)) { label[v] = into[piece[v]]; moved = true; }
+    if(!moved) break; // cannot happen: on a connected component some stray piece touches a kept one
+  }
 }
 
 /// \endcond
