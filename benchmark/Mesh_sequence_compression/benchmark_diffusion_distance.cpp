@@ -111,7 +111,8 @@ Result measure(const std::function<Mesh()>& make, unsigned int n, bool single = 
       r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       r.cpu = cpu_seconds() - cpu_start;
       r.vertices = double(dd.number_of_vertices());
-      r.lambda1 = dd.eigenvalues().size() > 1 ? dd.eigenvalues()[dd.number_of_connected_components()] : 0.;
+      const std::size_t largest = dd.largest_connected_component();
+      r.lambda1 = dd.number_of_eigenpairs(largest) > 1 ? dd.eigenvalues(largest)[1] : 0.;
       r.mib = peak_mib();
       r.ok = 1;
     } catch(const std::exception& e) {
@@ -140,7 +141,8 @@ int main(int argc, char** argv)
     else { std::cerr << "usage: benchmark_diffusion_distance [--eigenpairs N] [--quick]\n"; return 2; }
   }
   std::printf("Laplace-Beltrami eigenpairs (Heat_kernel_diffusion_distance_3), %u eigenpairs, 1 process at a time\n", n);
-  std::printf("(seconds: wall clock; cpu: user + system of the process, less sensitive to other load)\n");
+  std::printf("(seconds: wall clock; cpu: user + system of the process, less sensitive to other load;\n"
+              " lambda_1: the first non-zero eigenvalue of the largest component; %u eigenpairs per component)\n", n);
   std::printf("%-28s %9s %9s %9s %10s %12s\n", "mesh", "vertices", "seconds", "cpu", "peak MiB", "lambda_1");
 
   std::vector<Result> spheres;

@@ -63,9 +63,11 @@ int main(int argc, char** argv)
 
     // Eigenpairs once; then any number of queries.
     const CGAL::Heat_kernel_diffusion_distance_3<Mesh> dd(tm, MSC::parameters::number_of_eigenpairs(eigenpairs));
+    // each connected component has its own eigenpairs and diffusion time
+    const std::size_t c = dd.connected_component(source);
     std::cout << dd.number_of_vertices() << " vertices, " << dd.number_of_connected_components()
-              << " component(s), " << dd.number_of_eigenpairs() << " eigenpairs (largest eigenvalue "
-              << dd.eigenvalues().back() << "), t = " << dd.diffusion_time() << "\n";
+              << " component(s); the source's: " << dd.number_of_eigenpairs(c) << " eigenpairs (largest eigenvalue "
+              << dd.eigenvalues(c).back() << "), t = " << dd.diffusion_time(c) << "\n";
 
     Mesh::Property_map<Vertex, double> d2 = tm.add_property_map<Vertex, double>("v:squared_diffusion_distance", 0.).first;
     dd.squared_distances_from(dd.vertex(source), d2);

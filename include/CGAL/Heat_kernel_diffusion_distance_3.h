@@ -44,22 +44,28 @@ namespace CGAL {
 /// The operator is the cotangent stiffness matrix \f$L\f$ with the lumped mass matrix
 /// \f$M\f$ (one third of the incident triangle areas on the diagonal); the eigenpairs solve
 /// \f$L\phi_i = \lambda_i M \phi_i\f$ with \f$\phi_i^\top M \phi_j = \delta_{ij}\f$ and
-/// \f$0 = \lambda_0 \le \lambda_1 \le \dots\f$ (Neumann condition on open boundaries). With the
-/// \f$N\f$ computed pairs and the diffusion time \f$t\f$:
-/// - heat kernel \f$k_t(u,v) = \sum_{i<N} e^{-\lambda_i t}\phi_i(u)\phi_i(v)\f$;
-/// - squared diffusion distance \f$d_t^2(u,v) = \sum_{i<N} e^{-2\lambda_i t}(\phi_i(u)-\phi_i(v))^2\f$
-///   (the constant modes contribute nothing);
-/// - diffusion eccentricity \f$E_t(u) = \frac{1}{A_c}\sum_{v \in c} a_v\, d_t^2(u,v)\f$, the
-///   area-weighted mean of \f$d_t^2\f$ from \f$u\f$ over its connected component \f$c\f$ of area
-///   \f$A_c\f$, computed in \f$O(N)\f$ per vertex as
-///   \f$\sum_{i \in c,\ \lambda_i\ne 0} e^{-2\lambda_i t}(\phi_i(u)^2 + 1/A_c)\f$.
+/// \f$0 = \lambda_0 \le \lambda_1 \le \dots\f$ (Neumann condition on open boundaries).
 ///
-/// <b>Connected components.</b> The operator is block diagonal; each component is solved on its
-/// own (densely when it has at most 400 vertices, by Spectra's shift-invert Lanczos otherwise)
-/// and its constant mode \f$1/\sqrt{A_c}\f$ is set exactly, so \f$\lambda = 0\f$ has the
-/// multiplicity of the number of components. The eigenpairs kept are the \f$N\f$ smallest of
-/// the whole mesh. Vertices of different components are at distance \f$+\infty\f$, and their
-/// heat kernel is 0.
+/// <b>Connected components.</b> The operator is block diagonal, one block per connected
+/// component \f$c\f$ (area \f$A_c\f$, \f$n_c\f$ vertices), and each component is a problem of its
+/// own: it is solved on its own (densely when it has at most 400 vertices, by Spectra's
+/// shift-invert Lanczos otherwise), keeps its own \f$N_c = \min(N, n_c)\f$ smallest eigenpairs
+/// \f$(\lambda_{c,i}, \phi_{c,i})_{i<N_c}\f$ (its exact constant mode \f$\phi_{c,0} = 1/\sqrt{A_c}\f$,
+/// \f$\lambda_{c,0} = 0\f$, included), and has its own diffusion time \f$t_c\f$. Its distances are
+/// therefore exactly those of the component alone: a small component next to a large one is
+/// neither starved of eigenpairs nor frozen by the large one's time scale. For \f$u, v\f$ in
+/// component \f$c\f$:
+/// - heat kernel \f$k_t(u,v) = \sum_{i<N_c} e^{-\lambda_{c,i} t_c}\phi_{c,i}(u)\phi_{c,i}(v)\f$;
+/// - squared diffusion distance
+///   \f$d_t^2(u,v) = \sum_{1 \le i<N_c} e^{-2\lambda_{c,i} t_c}(\phi_{c,i}(u)-\phi_{c,i}(v))^2\f$;
+/// - diffusion eccentricity \f$E_t(u) = \frac{1}{A_c}\sum_{v \in c} a_v\, d_t^2(u,v)\f$, the
+///   area-weighted mean of \f$d_t^2\f$ from \f$u\f$ over its component, computed in \f$O(N_c)\f$ per
+///   vertex as \f$\sum_{1 \le i<N_c} e^{-2\lambda_{c,i} t_c}(\phi_{c,i}(u)^2 + 1/A_c)\f$.
+///
+/// Vertices of different components are at distance \f$+\infty\f$, and their heat kernel is 0.
+/// The times \f$t_c\f$ are the components' defaults unless one time is given for all (named
+/// parameter `diffusion_time`, `set_diffusion_time()`); `diffusion_time(c)` tells. A mesh of one
+/// component simply has \f$N_0 = \min(N, V)\f$ pairs and one time.
 ///
 /// <b>Degenerate input.</b> The cotangent of the angle opposite edge \f$c\f$ is computed as
 /// \f$(a^2+b^2-c^2)/(4\max(A, 10^{-6}\ell_{\max}^2))\f$: it is bounded by \f$5\cdot 10^5\f$ on
@@ -70,12 +76,14 @@ namespace CGAL {
 /// vertex, a non-triangular face, a non-finite coordinate, or zero total area is rejected with
 /// `Mesh_sequence_compression::Invalid_input_error`.
 ///
-/// <b>Number of eigenpairs.</b> \f$N\f$ is the requested number, raised to the number of
-/// components and lowered to the number of vertices (`number_of_eigenpairs()` tells).
+/// <b>Number of eigenpairs.</b> \f$N\f$ is the requested number per component, its constant
+/// mode included; component \f$c\f$ gets \f$N_c = \min(N, n_c)\f$ (`number_of_eigenpairs(c)`),
+/// and the mesh \f$\sum_c N_c\f$ (`number_of_eigenpairs()`).
 ///
 /// <b>Cost.</b> One sparse \f$LDL^\top\f$ factorization per large component, reused by every
-/// Lanczos iteration; memory \f$O(V N)\f$; no dense \f$V\times V\f$ matrix except for
-/// components of at most 400 vertices.
+/// Lanczos iteration; memory \f$O(\sum_c n_c N_c) \le O(V N)\f$ (the eigenvectors are stored per
+/// component block); no dense matrix larger than \f$400 \times 400\f$ (a component of at most 400
+/// vertices, solved densely one at a time).
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
 /// \tparam GeomTraits a model of `Kernel` (`Compute_squared_distance_3`, `Compute_squared_area_3`,
@@ -111,18 +119,20 @@ public:
   ///
   /// \cgalNamedParamsBegin
   ///   \cgalParamNBegin{number_of_eigenpairs}
-  ///     \cgalParamDescription{number \f$N\f$ of eigenpairs (`Mesh_sequence_compression::parameters::number_of_eigenpairs()`)}
+  ///     \cgalParamDescription{number \f$N\f$ of eigenpairs of each connected component, its constant mode included
+  ///                           (`Mesh_sequence_compression::parameters::number_of_eigenpairs()`)}
   ///     \cgalParamType{`unsigned int`}
   ///     \cgalParamDefault{100}
-  ///     \cgalParamExtra{raised to the number of connected components, lowered to the number of vertices; 0 is rejected}
+  ///     \cgalParamExtra{lowered to the number of vertices of each component; 0 is rejected}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{diffusion_time}
-  ///     \cgalParamDescription{diffusion time \f$t\f$ (`Mesh_sequence_compression::parameters::diffusion_time()`)}
+  ///     \cgalParamDescription{diffusion time \f$t\f$ of every connected component (`Mesh_sequence_compression::parameters::diffusion_time()`)}
   ///     \cgalParamType{`double`, positive and finite}
-  ///     \cgalParamDefault{\f$1/(4\lambda_1)\f$, \f$\lambda_1\f$ the smallest non-zero eigenvalue
-  ///                       (\f$A_{\max}/(32\pi)\f$ if none was computed, \f$A_{\max}\f$ the largest component area)}
-  ///     \cgalParamExtra{Scale-aware: scaling the mesh by \f$s\f$ scales the default by \f$s^2\f$, and with
-  ///                     \f$t\f$ scaled by \f$s^2\f$, \f$d_t^2\f$, \f$k_t\f$ and \f$E_t\f$ are divided by \f$s^2\f$.}
+  ///     \cgalParamDefault{each component \f$c\f$ its own \f$t_c = 1/(4\lambda_{c,1})\f$, \f$\lambda_{c,1}\f$ its first
+  ///                       non-constant eigenvalue (\f$A_c/(32\pi)\f$ if it has none, e.g. a vertex in no face)}
+  ///     \cgalParamExtra{A given value applies to every component alike. Scale-aware: scaling the mesh by \f$s\f$
+  ///                     scales the default by \f$s^2\f$, and with \f$t\f$ scaled by \f$s^2\f$, \f$d_t^2\f$, \f$k_t\f$ and
+  ///                     \f$E_t\f$ are divided by \f$s^2\f$.}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{number_of_threads}
   ///     \cgalParamDescription{how many threads the eigensolver may use (`Mesh_sequence_compression::parameters::number_of_threads()`);
@@ -139,7 +149,7 @@ public:
   ///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index in `[0, num_vertices(tm))`}
   ///     \cgalParamType{`VertexIndexMap`}
   ///     \cgalParamDefault{an automatically indexed internal map}
-  ///     \cgalParamExtra{the index of a vertex is its row in `eigenvectors()`}
+  ///     \cgalParamExtra{the index of a vertex is the one `vertex_index()` returns and the other functions take}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{geom_traits}
   ///     \cgalParamDescription{an instance of a geometric traits class}
@@ -198,39 +208,55 @@ public:
 
   /// number of vertices of the mesh
   std::size_t number_of_vertices() const { return m_mesh->number_of_vertices(); }
-  /// number \f$N\f$ of eigenpairs actually computed (after any raise or reduction)
-  std::size_t number_of_eigenpairs() const { return m_spectrum.eigenvalues.size(); }
-  /// the \f$N\f$ eigenvalues in ascending order; one exact 0 per connected component
-  const std::vector<double>& eigenvalues() const { return m_spectrum.eigenvalues; }
-  /// the \f$V \times N\f$ matrix whose column \f$i\f$ is \f$\phi_i\f$ (rows by vertex index), M-orthonormal
-  const Eigen::MatrixXd& eigenvectors() const { return m_spectrum.eigenvectors; }
-  /// the connected component on which eigenvector `i` lives (it is zero elsewhere)
-  std::size_t eigenpair_component(std::size_t i) const { return m_spectrum.eigenpair_component[i]; }
-
-  /// the diffusion time \f$t\f$
-  double diffusion_time() const { return m_time; }
-  /// the default diffusion time of this mesh (see the named parameter `diffusion_time`)
-  double default_diffusion_time() const
+  /// the total number \f$\sum_c N_c\f$ of eigenpairs computed, over all connected components
+  std::size_t number_of_eigenpairs() const
   {
-    for(std::size_t i = 0; i < m_spectrum.eigenvalues.size(); ++i)
-      if(!m_spectrum.eigenpair_is_constant[i] && m_spectrum.eigenvalues[i] > 0.)
-        return 0.25 / m_spectrum.eigenvalues[i];
-    const double a_max = *std::max_element(m_spectrum.component_area.begin(), m_spectrum.component_area.end());
-    return a_max / (32. * 3.14159265358979323846);
+    std::size_t n = 0;
+    for(const Component_spectrum& s : m_spectrum.components) n += s.eigenvalues.size();
+    return n;
   }
-  /// sets the diffusion time without recomputing the eigenpairs (the eccentricities are
-  /// updated, \f$O(VN)\f$).
+  /// the number \f$N_c = \min(N, n_c)\f$ of eigenpairs of component `c`, its constant mode included
+  std::size_t number_of_eigenpairs(std::size_t c) const { return m_spectrum.components[c].eigenvalues.size(); }
+  /// the \f$N_c\f$ eigenvalues of component `c` in ascending order, the first one the exact 0 of its constant mode
+  const std::vector<double>& eigenvalues(std::size_t c) const { return m_spectrum.components[c].eigenvalues; }
+  /// the \f$n_c \times N_c\f$ matrix whose column \f$i\f$ is \f$\phi_{c,i}\f$ on component `c` (it is zero
+  /// elsewhere), M-orthonormal; row \f$r\f$ is the vertex `component_vertices(c)[r]`
+  const Eigen::MatrixXd& eigenvectors(std::size_t c) const { return m_spectrum.components[c].eigenvectors; }
+  /// the indices of the vertices of component `c`, ascending (the rows of `eigenvectors(c)`)
+  const std::vector<std::size_t>& component_vertices(std::size_t c) const { return m_spectrum.components[c].vertices; }
+  /// the row of the vertex of index `vertex_index` in `eigenvectors(connected_component(vertex_index))`
+  std::size_t index_in_component(std::size_t vertex_index) const { return m_spectrum.row[vertex_index]; }
+
+  /// the diffusion time \f$t_c\f$ of component `c`
+  double diffusion_time(std::size_t c) const { return m_times[c]; }
+  /// the diffusion time of the component of largest area, `largest_connected_component()` (on a
+  /// mesh of one component, its diffusion time \f$t\f$)
+  double diffusion_time() const { return m_times[largest_connected_component()]; }
+  /// the default diffusion time \f$t_c = 1/(4\lambda_{c,1})\f$ of component `c` (\f$A_c/(32\pi)\f$ if it has
+  /// no non-constant eigenpair; see the named parameter `diffusion_time`)
+  double default_diffusion_time(std::size_t c) const
+  {
+    const std::vector<double>& ev = m_spectrum.components[c].eigenvalues;
+    for(std::size_t i = 1; i < ev.size(); ++i)
+      if(ev[i] > 0.)
+        return 0.25 / ev[i];
+    return m_spectrum.components[c].area / (32. * 3.14159265358979323846);
+  }
+  /// the default diffusion time of the component of largest area (that of `diffusion_time()`)
+  double default_diffusion_time() const { return default_diffusion_time(largest_connected_component()); }
+  /// sets the diffusion time of every component to `t` without recomputing the eigenpairs (the
+  /// eccentricities are updated, \f$O(\sum_c n_c N_c)\f$).
   /// \throws Mesh_sequence_compression::Invalid_input_error unless `t` is positive and finite
   void set_diffusion_time(double t)
   {
     if(!(t > 0.) || !std::isfinite(t))
       throw Mesh_sequence_compression::Invalid_input_error(
         "Heat_kernel_diffusion_distance_3: the diffusion time must be positive and finite");
-    m_time = t;
+    m_times.assign(number_of_connected_components(), t);
     update_eccentricities();
   }
 
-  /// the index of `v` (its row in `eigenvectors()`)
+  /// the index of `v`, in `[0, number_of_vertices())`
   std::size_t vertex_index(vertex_descriptor v) const { return m_mesh->index(v); }
   /// the vertex of index `i`
   vertex_descriptor vertex(std::size_t i) const { return m_mesh->vertices[i]; }
@@ -240,43 +266,59 @@ public:
   double total_area() const
   {
     double a = 0.;
-    for(double c : m_spectrum.component_area) a += c;
+    for(const Component_spectrum& s : m_spectrum.components) a += s.area;
     return a;
   }
   /// number of (face-)connected components
-  std::size_t number_of_connected_components() const { return m_spectrum.component_area.size(); }
+  std::size_t number_of_connected_components() const { return m_spectrum.components.size(); }
   /// the component of the vertex of index `vertex_index`, in [0, number_of_connected_components())
   std::size_t connected_component(std::size_t vertex_index) const { return m_mesh->component[vertex_index]; }
   /// the area of component `c`
-  double component_area(std::size_t c) const { return m_spectrum.component_area[c]; }
+  double component_area(std::size_t c) const { return m_spectrum.components[c].area; }
+  /// the component of largest area (the first one, by index, of that area)
+  std::size_t largest_connected_component() const
+  {
+    std::size_t best = 0;
+    for(std::size_t c = 1; c < m_spectrum.components.size(); ++c)
+      if(m_spectrum.components[c].area > m_spectrum.components[best].area) best = c;
+    return best;
+  }
   /// number of triangles whose cotangents were bounded by the area floor
   std::size_t number_of_floored_triangles() const { return m_floored; }
 
-  /// the heat kernel \f$k_t(u,v)\f$ between the vertices of indices `u` and `v`
+  /// the heat kernel \f$k_t(u,v)\f$ between the vertices of indices `u` and `v` (with the time of their
+  /// component; 0 across components)
   double heat_kernel(std::size_t u, std::size_t v) const
   {
-    const Eigen::MatrixXd& phi = m_spectrum.eigenvectors;
+    const std::size_t c = m_mesh->component[u];
+    if(c != m_mesh->component[v])
+      return 0.;
+    const Component_spectrum& s = m_spectrum.components[c];
+    const Eigen::Index ru = static_cast<Eigen::Index>(m_spectrum.row[u]), rv = static_cast<Eigen::Index>(m_spectrum.row[v]);
     double k = 0.;
-    for(Eigen::Index i = 0; i < phi.cols(); ++i)
-      k += std::exp(-m_spectrum.eigenvalues[static_cast<std::size_t>(i)] * m_time)
-           * phi(static_cast<Eigen::Index>(u), i) * phi(static_cast<Eigen::Index>(v), i);
+    for(Eigen::Index i = 0; i < s.eigenvectors.cols(); ++i)
+      k += std::exp(-s.eigenvalues[static_cast<std::size_t>(i)] * m_times[c]) * s.eigenvectors(ru, i) * s.eigenvectors(rv, i);
     return k;
   }
   /// the heat kernel \f$k_t(u,v)\f$ (0 across components)
   double heat_kernel(vertex_descriptor u, vertex_descriptor v) const
   { return heat_kernel(vertex_index(u), vertex_index(v)); }
 
-  /// \f$d_t^2(u,v)\f$ between the vertices of indices `u` and `v`; \f$+\infty\f$ across components
+  /// \f$d_t^2(u,v)\f$ between the vertices of indices `u` and `v` (with the time of their component);
+  /// \f$+\infty\f$ across components
   double squared_distance(std::size_t u, std::size_t v) const
   {
-    if(m_mesh->component[u] != m_mesh->component[v])
+    const std::size_t c = m_mesh->component[u];
+    if(c != m_mesh->component[v])
       return std::numeric_limits<double>::infinity();
-    const Eigen::MatrixXd& phi = m_spectrum.eigenvectors;
+    const Eigen::MatrixXd& phi = m_spectrum.components[c].eigenvectors;
+    const std::vector<double>& w = m_weights[c];
+    const Eigen::Index ru = static_cast<Eigen::Index>(m_spectrum.row[u]), rv = static_cast<Eigen::Index>(m_spectrum.row[v]);
     double d = 0.;
-    for(Eigen::Index i = 0; i < phi.cols(); ++i)
+    for(Eigen::Index i = 1; i < phi.cols(); ++i) // the constant mode adds nothing
     {
-      const double diff = phi(static_cast<Eigen::Index>(u), i) - phi(static_cast<Eigen::Index>(v), i);
-      d += m_weights[static_cast<std::size_t>(i)] * diff * diff;
+      const double diff = phi(ru, i) - phi(rv, i);
+      d += w[static_cast<std::size_t>(i)] * diff * diff;
     }
     return d;
   }
@@ -284,22 +326,22 @@ public:
   double squared_distance(vertex_descriptor u, vertex_descriptor v) const
   { return squared_distance(vertex_index(u), vertex_index(v)); }
 
-  /// \f$d_t^2\f$ from the vertex of index `source` to every vertex, by vertex index, in \f$O(VN)\f$
+  /// \f$d_t^2\f$ from the vertex of index `source` to every vertex, by vertex index (\f$+\infty\f$ in
+  /// other components), in \f$O(V + n_c N_c)\f$ for the component \f$c\f$ of `source`
   void squared_distances_from(std::size_t source, std::vector<double>& out) const
   {
     CGAL_precondition(source < number_of_vertices());
-    const Eigen::MatrixXd& phi = m_spectrum.eigenvectors;
-    const Eigen::Index s = static_cast<Eigen::Index>(source);
     const std::size_t c = m_mesh->component[source];
+    const Component_spectrum& s = m_spectrum.components[c];
+    const Eigen::MatrixXd& phi = s.eigenvectors;
+    const std::vector<double>& w = m_weights[c];
+    const Eigen::Index rs = static_cast<Eigen::Index>(m_spectrum.row[source]);
     Eigen::VectorXd d = Eigen::VectorXd::Zero(phi.rows());
-    for(Eigen::Index i = 0; i < phi.cols(); ++i)
-    {
-      if(m_spectrum.eigenpair_component[static_cast<std::size_t>(i)] != c) continue; // zero on c
-      d.array() += m_weights[static_cast<std::size_t>(i)] * (phi.col(i).array() - phi(s, i)).square();
-    }
-    out.resize(number_of_vertices());
-    for(std::size_t v = 0; v < out.size(); ++v)
-      out[v] = (m_mesh->component[v] == c) ? d[static_cast<Eigen::Index>(v)] : std::numeric_limits<double>::infinity();
+    for(Eigen::Index i = 1; i < phi.cols(); ++i) // the constant mode adds nothing
+      d.array() += w[static_cast<std::size_t>(i)] * (phi.col(i).array() - phi(rs, i)).square();
+    out.assign(number_of_vertices(), std::numeric_limits<double>::infinity());
+    for(std::size_t r = 0; r < s.vertices.size(); ++r)
+      out[s.vertices[r]] = d[static_cast<Eigen::Index>(r)];
   }
 
   /// writes \f$d_t^2\f$ from `source` to every vertex `v` into `vdm`
@@ -348,43 +390,52 @@ private:
                                                          m_mesh->number_of_components, requested,
                                                          Mesh_sequence_compression::internal::number_of_threads(np));
     if(parameters::is_default_parameter<NamedParameters, msc_np::diffusion_time_t>::value)
-      m_time = default_diffusion_time();
+    {
+      m_times.resize(number_of_connected_components());
+      for(std::size_t c = 0; c < m_times.size(); ++c)
+        m_times[c] = default_diffusion_time(c);
+      update_eccentricities();
+    }
     else
       set_diffusion_time(static_cast<double>(parameters::choose_parameter(parameters::get_parameter(np, msc_np::diffusion_time), 0.)));
-    update_eccentricities();
   }
 
   void update_eccentricities()
   {
-    const std::size_t n = number_of_eigenpairs();
-    m_weights.resize(n);
-    for(std::size_t i = 0; i < n; ++i)
-      m_weights[i] = m_spectrum.eigenpair_is_constant[i] ? 0. : std::exp(-2. * m_spectrum.eigenvalues[i] * m_time);
-    const Eigen::MatrixXd& phi = m_spectrum.eigenvectors;
+    m_weights.resize(number_of_connected_components());
     m_eccentricities.assign(number_of_vertices(), 0.);
-    // E(u) = sum over the non-constant modes of u's component of w_i (phi_i(u)^2 + 1/A_c),
-    // from sum_v a_v phi_i(v) = 0 and sum_v a_v phi_i(v)^2 = 1 on the component.
-    for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t c = 0; c < m_weights.size(); ++c)
     {
-      if(m_spectrum.eigenpair_is_constant[i]) continue;
-      const std::size_t c = m_spectrum.eigenpair_component[i];
-      const double w = m_weights[i], inv_area = 1. / m_spectrum.component_area[c];
-      const Eigen::Index col = static_cast<Eigen::Index>(i);
-      for(std::size_t v = 0; v < m_eccentricities.size(); ++v)
-        if(m_mesh->component[v] == c)
+      const Component_spectrum& s = m_spectrum.components[c];
+      std::vector<double>& w = m_weights[c];
+      w.resize(s.eigenvalues.size());
+      if(!w.empty())
+        w[0] = 0.; // the constant mode
+      for(std::size_t i = 1; i < w.size(); ++i)
+        w[i] = std::exp(-2. * s.eigenvalues[i] * m_times[c]);
+      // E(u) = sum over the non-constant modes of u's component of w_i (phi_i(u)^2 + 1/A_c),
+      // from sum_v a_v phi_i(v) = 0 and sum_v a_v phi_i(v)^2 = 1 on the component.
+      const double inv_area = 1. / s.area;
+      for(std::size_t i = 1; i < w.size(); ++i)
+      {
+        const Eigen::Index col = static_cast<Eigen::Index>(i);
+        for(std::size_t r = 0; r < s.vertices.size(); ++r)
         {
-          const double p = phi(static_cast<Eigen::Index>(v), col);
-          m_eccentricities[v] += w * (p * p + inv_area);
+          const double p = s.eigenvectors(static_cast<Eigen::Index>(r), col);
+          m_eccentricities[s.vertices[r]] += w[i] * (p * p + inv_area);
         }
+      }
     }
   }
 
+  typedef Mesh_sequence_compression::internal::Component_spectrum Component_spectrum;
+
   std::shared_ptr<const Indexed_mesh> m_mesh; // shared with the segmentation
   Mesh_sequence_compression::internal::Laplace_beltrami_spectrum m_spectrum;
-  std::vector<double> m_weights; // e^{-2 lambda_i t}, 0 for the constant modes
+  std::vector<double> m_times;                 // t_c, by component
+  std::vector<std::vector<double> > m_weights; // e^{-2 lambda_{c,i} t_c}, 0 for the constant modes
   std::vector<double> m_eccentricities;
   std::size_t m_floored = 0;
-  double m_time = 0.;
 };
 
 /// \cond SKIP_IN_MANUAL

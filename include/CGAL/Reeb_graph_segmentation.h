@@ -122,9 +122,11 @@ public:
     std::size_t vertices = 0;
     /// number of connected components of the mesh
     std::size_t components = 0;
-    /// number of eigenpairs computed
+    /// number of eigenpairs computed, summed over the connected components
+    /// (`Heat_kernel_diffusion_distance_3::number_of_eigenpairs()`)
     std::size_t eigenpairs = 0;
-    /// diffusion time used
+    /// diffusion time of the largest component (each component has its own:
+    /// `Heat_kernel_diffusion_distance_3::diffusion_time()`)
     double diffusion_time = 0;
     /// number of nodes of the Reeb graph
     std::size_t reeb_nodes = 0;
@@ -177,7 +179,7 @@ public:
   ///     \cgalParamExtra{honoured exactly unless the mesh has more connected components, which get one cluster each}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{number_of_eigenpairs}
-  ///     \cgalParamDescription{eigenpairs of the diffusion distance}
+  ///     \cgalParamDescription{eigenpairs of the diffusion distance, per connected component}
   ///     \cgalParamType{`unsigned int`}
   ///     \cgalParamDefault{50}
   ///   \cgalParamNEnd

@@ -71,14 +71,20 @@ Soup transformed(Soup s, double scale, double angle, std::array<double, 3> shift
 
 double relative_error(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
-// Max |Phi^T M Phi - I|.
+// Max over the components c of |Phi_c^T M_c Phi_c - I|.
 double orthonormality_error(const Diffusion& dd)
 {
-  const Eigen::MatrixXd& phi = dd.eigenvectors();
-  Eigen::VectorXd m(phi.rows());
-  for(Eigen::Index i = 0; i < phi.rows(); ++i) m[i] = dd.vertex_areas()[static_cast<std::size_t>(i)];
-  const Eigen::MatrixXd g = phi.transpose() * m.asDiagonal() * phi;
-  return (g - Eigen::MatrixXd::Identity(g.rows(), g.cols())).cwiseAbs().maxCoeff();
+  double worst = 0.;
+  for(std::size_t c = 0; c < dd.number_of_connected_components(); ++c)
+  {
+    const Eigen::MatrixXd& phi = dd.eigenvectors(c);
+    Eigen::VectorXd m(phi.rows());
+    for(Eigen::Index i = 0; i < phi.rows(); ++i)
+      m[i] = dd.vertex_areas()[dd.component_vertices(c)[static_cast<std::size_t>(i)]];
+    const Eigen::MatrixXd g = phi.transpose() * m.asDiagonal() * phi;
+    worst = (std::max)(worst, (g - Eigen::MatrixXd::Identity(g.rows(), g.cols())).cwiseAbs().maxCoeff());
+  }
+  return worst;
 }
 
 } // namespace
@@ -90,7 +96,7 @@ MSC_TEST_CASE("sphere/eigenvalues_are_l(l+1)/r^2")
   MSC_REQUIRE(num_vertices(tm) >= 10000);
   const Diffusion dd(tm, MSCP::number_of_eigenpairs(36)); // l = 0..5 complete
   MSC_REQUIRE(dd.number_of_eigenpairs() == 36);
-  const std::vector<double>& ev = dd.eigenvalues();
+  const std::vector<double>& ev = dd.eigenvalues(0);
   MSC_CHECK(ev[0] == 0.);
   MSC_CHECK(std::is_sorted(ev.begin(), ev.end()));
   // eigenvalue i (i >= 1) belongs to degree l = floor(sqrt(i)): multiplicity 2l+1
@@ -120,9 +126,9 @@ MSC_TEST_CASE("square/neumann_eigenvalues_are_pi^2(m^2+n^2)")
   const Mesh tm = msc_test::to_mesh<Mesh>(msc_test::square_grid(64)); // 4225 vertices, open boundary
   const Diffusion dd(tm, MSCP::number_of_eigenpairs(10));
   const double expected[10] = {0, 1, 1, 2, 4, 4, 5, 5, 8, 9};
-  MSC_CHECK(dd.eigenvalues()[0] == 0.);
+  MSC_CHECK(dd.eigenvalues(0)[0] == 0.);
   for(std::size_t i = 1; i < 10; ++i)
-    MSC_CHECK(relative_error(dd.eigenvalues()[i], pi * pi * expected[i]) < 0.01);
+    MSC_CHECK(relative_error(dd.eigenvalues(0)[i], pi * pi * expected[i]) < 0.01);
   MSC_CHECK(orthonormality_error(dd) < 1e-8);
   MSC_CHECK_CLOSE(dd.total_area(), 1., 1e-12);
 }
@@ -133,7 +139,8 @@ MSC_TEST_CASE("metric/symmetry_triangle_inequality_heat_identities")
   const Diffusion dd(tm, MSCP::number_of_eigenpairs(60));
   const std::size_t nv = dd.number_of_vertices();
   MSC_CHECK(dd.diffusion_time() == dd.default_diffusion_time());
-  MSC_CHECK_CLOSE(dd.diffusion_time() * dd.eigenvalues()[1], 0.25, 1e-12);
+  MSC_CHECK_CLOSE(dd.diffusion_time() * dd.eigenvalues(0)[1], 0.25, 1e-12);
+  MSC_CHECK(dd.diffusion_time(0) == dd.diffusion_time());
   std::mt19937 rng(7);
   std::uniform_int_distribution<std::size_t> pick(0, nv - 1);
   double scale = 0.;
@@ -158,14 +165,18 @@ MSC_TEST_CASE("metric/symmetry_triangle_inequality_heat_identities")
   const std::size_t s = 123;
   std::vector<double> row;
   dd.squared_distances_from(s, row);
-  const Eigen::MatrixXd& phi = dd.eigenvectors();
+  const Eigen::MatrixXd& phi = dd.eigenvectors(0);
+  MSC_REQUIRE(std::size_t(phi.rows()) == nv && std::size_t(phi.cols()) == dd.number_of_eigenpairs());
+  const Eigen::Index rs = Eigen::Index(dd.index_in_component(s));
   for(std::size_t v = 0; v < nv; v += 11)
   {
     double d = 0.;
+    const Eigen::Index rv = Eigen::Index(dd.index_in_component(v));
+    MSC_CHECK(dd.component_vertices(0)[std::size_t(rv)] == v);
     for(std::size_t i = 0; i < dd.number_of_eigenpairs(); ++i)
     {
-      const double diff = phi(Eigen::Index(s), Eigen::Index(i)) - phi(Eigen::Index(v), Eigen::Index(i));
-      d += std::exp(-2. * dd.eigenvalues()[i] * dd.diffusion_time()) * diff * diff;
+      const double diff = phi(rs, Eigen::Index(i)) - phi(rv, Eigen::Index(i));
+      d += std::exp(-2. * dd.eigenvalues(0)[i] * dd.diffusion_time()) * diff * diff;
     }
     MSC_CHECK_CLOSE(row[v], d, 1e-12 * scale);
     MSC_CHECK_CLOSE(row[v], dd.squared_distance(s, v), 1e-12 * scale);
@@ -206,7 +217,7 @@ MSC_TEST_CASE("metric/symmetry_triangle_inequality_heat_identities")
   later.set_diffusion_time(4. * dd.diffusion_time());
   for(std::size_t u = 0; u < nv; u += 97)
     MSC_CHECK(later.diffusion_eccentricities()[u] < dd.diffusion_eccentricities()[u]);
-  MSC_CHECK(later.eigenvalues() == dd.eigenvalues());
+  MSC_CHECK(later.eigenvalues(0) == dd.eigenvalues(0));
 }
 
 MSC_TEST_CASE("invariance/rigid_motion_and_uniform_scaling")
@@ -221,8 +232,8 @@ MSC_TEST_CASE("invariance/rigid_motion_and_uniform_scaling")
   const Diffusion c(scaled, MSCP::number_of_eigenpairs(40));
   for(std::size_t i = 1; i < 40; ++i)
   {
-    MSC_CHECK(relative_error(b.eigenvalues()[i], a.eigenvalues()[i]) < 1e-8);
-    MSC_CHECK(relative_error(c.eigenvalues()[i] * s * s, a.eigenvalues()[i]) < 1e-8);
+    MSC_CHECK(relative_error(b.eigenvalues(0)[i], a.eigenvalues(0)[i]) < 1e-8);
+    MSC_CHECK(relative_error(c.eigenvalues(0)[i] * s * s, a.eigenvalues(0)[i]) < 1e-8);
   }
   MSC_CHECK(relative_error(b.diffusion_time(), a.diffusion_time()) < 1e-8);
   MSC_CHECK(relative_error(c.diffusion_time(), s * s * a.diffusion_time()) < 1e-8); // scale-aware default
@@ -269,10 +280,10 @@ void check_eigenvalue_scaling(const std::string& name, const Soup& base, double 
       const Diffusion b(msc_test::to_mesh<Mesh>(transformed(base, s, 0., {{o, -o, 0.5 * o}})),
                         MSCP::number_of_eigenpairs(unsigned(N)));
       MSC_REQUIRE(b.number_of_eigenpairs() == a.number_of_eigenpairs());
-      MSC_CHECK(b.eigenvalues()[0] == 0.);
+      MSC_CHECK(b.eigenvalues(0)[0] == 0.);
       for(std::size_t i = 1; i < a.number_of_eigenpairs(); ++i)
       {
-        const double e = relative_error(b.eigenvalues()[i] * s * s, a.eigenvalues()[i]);
+        const double e = relative_error(b.eigenvalues(0)[i] * s * s, a.eigenvalues(0)[i]);
         (far > 0 ? worst_far : worst) = (std::max)(far > 0 ? worst_far : worst, e);
         MSC_CHECK(e < (far > 0 ? 1e-6 : 1e-8));
       }
@@ -320,19 +331,30 @@ MSC_TEST_CASE("components/two_disjoint_spheres")
   const std::size_t n = 25;
   const Diffusion dd(tm, MSCP::number_of_eigenpairs(n));
   MSC_REQUIRE(dd.number_of_connected_components() == 2);
-  MSC_REQUIRE(dd.number_of_eigenpairs() == n);
-  // the union of the two spectra l(l+1)/r^2, sorted
-  std::vector<double> exact;
-  for(int l = 0; l < 8; ++l)
-    for(int k = 0; k < 2 * l + 1; ++k) { exact.push_back(l * (l + 1.) / 4.); exact.push_back(l * (l + 1.)); }
-  std::sort(exact.begin(), exact.end());
-  MSC_CHECK(dd.eigenvalues()[0] == 0. && dd.eigenvalues()[1] == 0.); // multiplicity 2
-  for(std::size_t i = 2; i < n; ++i)
-    MSC_CHECK(relative_error(dd.eigenvalues()[i], exact[i]) < 0.01);
-  MSC_CHECK(orthonormality_error(dd) < 1e-8);
-
+  MSC_REQUIRE(dd.number_of_eigenpairs() == 2 * n); // n for each component
   const std::size_t u = 10, w = 2562 + 10; // one vertex on each sphere
-  MSC_CHECK(dd.connected_component(u) != dd.connected_component(w));
+  const std::size_t cu = dd.connected_component(u), cw = dd.connected_component(w);
+  MSC_CHECK(cu != cw);
+  // each sphere has its own l(l+1)/r^2, multiplicity 2l+1 (to 1% for l <= 3 on 2562 vertices)
+  for(std::size_t c : {cu, cw})
+  {
+    const double r = (c == cu) ? 2. : 1.;
+    const std::vector<double>& ev = dd.eigenvalues(c);
+    MSC_REQUIRE(ev.size() == n && dd.number_of_eigenpairs(c) == n);
+    MSC_CHECK(ev[0] == 0. && std::is_sorted(ev.begin(), ev.end()));
+    for(std::size_t i = 1; i < 16; ++i)
+    {
+      const double l = std::floor(std::sqrt(double(i)));
+      MSC_CHECK(relative_error(ev[i], l * (l + 1.) / (r * r)) < 0.01);
+    }
+    MSC_CHECK(dd.component_vertices(c).size() == 2562);
+    MSC_CHECK(dd.eigenvectors(c).rows() == 2562 && dd.eigenvectors(c).cols() == Eigen::Index(n));
+  }
+  MSC_CHECK(orthonormality_error(dd) < 1e-8);
+  // the blocks' rows: component_vertices and index_in_component are inverse to each other
+  for(std::size_t v = 0; v < dd.number_of_vertices(); ++v)
+    MSC_CHECK(dd.component_vertices(dd.connected_component(v))[dd.index_in_component(v)] == v);
+
   MSC_CHECK(dd.squared_distance(u, w) == std::numeric_limits<double>::infinity());
   MSC_CHECK(dd.heat_kernel(u, w) == 0.);
   std::vector<double> row;
@@ -346,25 +368,17 @@ MSC_TEST_CASE("components/two_disjoint_spheres")
     MSC_CHECK_CLOSE(heat, 1., 1e-9); // heat stays in its component
   }
   for(double e : dd.diffusion_eccentricities()) MSC_CHECK(std::isfinite(e) && e > 0.);
-  // each eigenvector lives on its component only
-  for(std::size_t i = 0; i < n; ++i)
-    for(std::size_t v = 0; v < dd.number_of_vertices(); v += 101)
-      if(dd.connected_component(v) != dd.eigenpair_component(i))
-        MSC_CHECK(dd.eigenvectors()(Eigen::Index(v), Eigen::Index(i)) == 0.);
   // the pairs of the big sphere are those of the big sphere alone
   const Diffusion alone(msc_test::to_mesh<Mesh>(big), MSCP::number_of_eigenpairs(n));
-  std::vector<double> mine;
-  for(std::size_t i = 0; i < n; ++i)
-    if(dd.eigenpair_component(i) == dd.connected_component(u)) mine.push_back(dd.eigenvalues()[i]);
-  MSC_REQUIRE(mine.size() == 21); // 1 + 3 + 5 + 7 + 5 of the l = 4 multiplet
-  for(std::size_t i = 1; i < mine.size(); ++i)
-    MSC_CHECK(relative_error(mine[i], alone.eigenvalues()[i]) < 1e-8);
+  for(std::size_t i = 1; i < n; ++i)
+    MSC_CHECK(relative_error(dd.eigenvalues(cu)[i], alone.eigenvalues(0)[i]) < 1e-8);
 }
 
-MSC_TEST_CASE("components/the_N_smallest_of_uneven_components")
+MSC_TEST_CASE("components/uneven_components_get_their_own_N_and_time")
 {
-  // A sphere of radius 1 and a long strip 21 x 0.3: by area the strip would get a third of the
-  // eigenpairs, but it owns 16 of the 20 smallest (its modes are (pi m / 21)^2).
+  // A sphere of radius 1 and a long strip 21 x 0.3: each gets its own 20 eigenpairs, l(l+1) and
+  // the Neumann modes (pi m / 21)^2, and its own default time 1/(4 lambda_1): 1/8 and 21^2/(4 pi^2).
+  // (A budget of 20 shared by the mesh gave the strip 16 pairs and the sphere 4.)
   const Soup sphere = msc_test::icosphere(3, 1.); // 642 vertices
   Soup strip;
   const int nx = 210, ny = 3;
@@ -379,19 +393,26 @@ MSC_TEST_CASE("components/the_N_smallest_of_uneven_components")
     }
   const Mesh tm = msc_test::to_mesh<Mesh>(msc_test::disjoint_union(sphere, strip));
   const Diffusion dd(tm, MSCP::number_of_eigenpairs(20));
-  std::vector<double> exact;
-  for(int l = 0; l < 5; ++l)
-    for(int k = 0; k < 2 * l + 1; ++k) exact.push_back(l * (l + 1.));
-  for(int m = 0; m < 40; ++m) exact.push_back(std::pow(pi * m / 21., 2));
-  std::sort(exact.begin(), exact.end());
-  MSC_REQUIRE(dd.number_of_eigenpairs() == 20);
-  for(std::size_t i = 2; i < 20; ++i)
-    MSC_CHECK(relative_error(dd.eigenvalues()[i], exact[i]) < 0.01);
-  // the strip holds 16 of them, more than its area share (20 * 6.3 / 18.9 * 1.1 + 2 = 10)
-  const std::size_t strip_component = dd.connected_component(sphere.points.size());
-  std::size_t on_strip = 0;
-  for(std::size_t i = 0; i < 20; ++i) on_strip += dd.eigenpair_component(i) == strip_component;
-  MSC_CHECK(on_strip == 16);
+  MSC_REQUIRE(dd.number_of_connected_components() == 2);
+  MSC_REQUIRE(dd.number_of_eigenpairs() == 40);
+  const std::size_t on_sphere = dd.connected_component(0), on_strip = dd.connected_component(sphere.points.size());
+  const std::vector<double>& ev_sphere = dd.eigenvalues(on_sphere);
+  const std::vector<double>& ev_strip = dd.eigenvalues(on_strip);
+  MSC_REQUIRE(ev_sphere.size() == 20 && ev_strip.size() == 20);
+  MSC_CHECK(ev_sphere[0] == 0. && ev_strip[0] == 0.);
+  for(std::size_t i = 1; i < 20; ++i)
+  {
+    const double l = std::floor(std::sqrt(double(i)));
+    if(l <= 2) // to 1% for l <= 2 on 642 vertices
+      MSC_CHECK(relative_error(ev_sphere[i], l * (l + 1.)) < 0.01);
+    MSC_CHECK(relative_error(ev_strip[i], std::pow(pi * double(i) / 21., 2)) < 0.01);
+  }
+  MSC_CHECK(std::is_sorted(ev_sphere.begin(), ev_sphere.end()) && std::is_sorted(ev_strip.begin(), ev_strip.end()));
+  MSC_CHECK(relative_error(dd.diffusion_time(on_sphere), 0.125) < 0.01);
+  MSC_CHECK(relative_error(dd.diffusion_time(on_strip), 21. * 21. / (4. * pi * pi)) < 0.01);
+  // the sphere (area 4 pi) is larger than the strip (6.3)
+  MSC_CHECK(dd.largest_connected_component() == on_sphere);
+  MSC_CHECK(dd.diffusion_time() == dd.diffusion_time(on_sphere));
 }
 
 // Spectrum slicing (windows around several shifts, stitched by inertia counts) against a dense
@@ -491,17 +512,17 @@ MSC_TEST_CASE("models/surface_mesh_polyhedron_and_kernels_agree")
   const CGAL::Heat_kernel_diffusion_distance_3<CGAL::Surface_mesh<EK::Point_3> > d(ek, MSCP::number_of_eigenpairs(30));
   for(std::size_t i = 1; i < 30; ++i)
   {
-    MSC_CHECK(relative_error(b.eigenvalues()[i], a.eigenvalues()[i]) < 1e-9);
-    MSC_CHECK(relative_error(c.eigenvalues()[i], a.eigenvalues()[i]) < 1e-9);
-    MSC_CHECK(relative_error(d.eigenvalues()[i], a.eigenvalues()[i]) < 1e-9);
+    MSC_CHECK(relative_error(b.eigenvalues(0)[i], a.eigenvalues(0)[i]) < 1e-9);
+    MSC_CHECK(relative_error(c.eigenvalues(0)[i], a.eigenvalues(0)[i]) < 1e-9);
+    MSC_CHECK(relative_error(d.eigenvalues(0)[i], a.eigenvalues(0)[i]) < 1e-9);
   }
   // a user-given vertex point map (and traits), through the append form of our parameters
   const auto vpm = get(CGAL::vertex_point, sm);
   const Diffusion e(sm, MSCP::number_of_eigenpairs(30, CGAL::parameters::vertex_point_map(vpm).geom_traits(K())));
-  MSC_CHECK(e.eigenvalues() == a.eigenvalues());
+  MSC_CHECK(e.eigenvalues(0) == a.eigenvalues(0));
   // the same through a flat chain, on one thread
   const Diffusion e1(sm, MSCP::number_of_eigenpairs(30).vertex_point_map(vpm).geom_traits(K()).number_of_threads(1u));
-  MSC_CHECK(e1.eigenvalues() == a.eigenvalues());
+  MSC_CHECK(e1.eigenvalues(0) == a.eigenvalues(0));
 
   // free functions = class
   auto dist = sm.add_property_map<Mesh::Vertex_index, double>("v:dist", 0.).first;
@@ -537,10 +558,10 @@ MSC_TEST_CASE("degenerate/obtuse_needle_and_zero_area_triangles")
   const Mesh tm = msc_test::to_mesh<Mesh>(s);
   const Diffusion dd(tm, MSCP::number_of_eigenpairs(12));
   MSC_CHECK(dd.number_of_floored_triangles() >= 1);
-  const double lmax = dd.eigenvalues().back();
-  for(double l : dd.eigenvalues()) MSC_CHECK(std::isfinite(l) && l >= -1e-9 * lmax);
-  MSC_CHECK(dd.eigenvectors().allFinite());
-  MSC_CHECK(relative_error(dd.eigenvalues()[1], pi * pi) < 0.05); // still a unit square, nearly
+  const double lmax = dd.eigenvalues(0).back();
+  for(double l : dd.eigenvalues(0)) MSC_CHECK(std::isfinite(l) && l >= -1e-9 * lmax);
+  MSC_CHECK(dd.eigenvectors(0).allFinite());
+  MSC_CHECK(relative_error(dd.eigenvalues(0)[1], pi * pi) < 0.05); // still a unit square, nearly
   for(double e : dd.diffusion_eccentricities()) MSC_CHECK(std::isfinite(e));
   std::vector<double> row;
   dd.squared_distances_from(id(5, 4), row);
@@ -554,9 +575,9 @@ MSC_TEST_CASE("small/too_few_vertices_reduce_the_eigenpairs")
   tet.triangles = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
   const Diffusion dd(msc_test::to_mesh<Mesh>(tet)); // default 100 eigenpairs requested
   MSC_REQUIRE(dd.number_of_eigenpairs() == 4);
-  MSC_CHECK(dd.eigenvalues()[0] == 0.);
+  MSC_CHECK(dd.eigenvalues(0)[0] == 0.);
   // regular tetrahedron: one non-zero eigenvalue of multiplicity 3
-  MSC_CHECK(relative_error(dd.eigenvalues()[1], dd.eigenvalues()[3]) < 1e-12 && dd.eigenvalues()[1] > 0.);
+  MSC_CHECK(relative_error(dd.eigenvalues(0)[1], dd.eigenvalues(0)[3]) < 1e-12 && dd.eigenvalues(0)[1] > 0.);
   MSC_CHECK(orthonormality_error(dd) < 1e-12);
 
   Soup tri;
@@ -566,11 +587,18 @@ MSC_TEST_CASE("small/too_few_vertices_reduce_the_eigenpairs")
   MSC_CHECK(one.number_of_eigenpairs() == 3);
   MSC_CHECK(std::isfinite(one.squared_distance(0, 1)) && one.squared_distance(0, 1) > 0.);
 
-  // fewer eigenpairs than components: raised to one per component
-  const Mesh two = msc_test::to_mesh<Mesh>(msc_test::disjoint_union(tet, transformed(tet, 1., 0., {{5, 0, 0}})));
-  const Diffusion raised(two, MSCP::number_of_eigenpairs(1));
-  MSC_CHECK(raised.number_of_eigenpairs() == 2);
-  MSC_CHECK(raised.eigenvalues()[0] == 0. && raised.eigenvalues()[1] == 0.);
+  // one eigenpair per component: only the constant modes, and the fallback time A_c / (32 pi)
+  const Mesh two = msc_test::to_mesh<Mesh>(msc_test::disjoint_union(tet, transformed(tet, 2., 0., {{5, 0, 0}})));
+  const Diffusion constant_only(two, MSCP::number_of_eigenpairs(1));
+  MSC_CHECK(constant_only.number_of_eigenpairs() == 2);
+  for(std::size_t c = 0; c < 2; ++c)
+  {
+    MSC_CHECK(constant_only.eigenvalues(c) == std::vector<double>(1, 0.));
+    MSC_CHECK_CLOSE(constant_only.diffusion_time(c), constant_only.component_area(c) / (32. * pi), 1e-15);
+  }
+  MSC_CHECK(constant_only.largest_connected_component() == constant_only.connected_component(4)); // the larger tet
+  MSC_CHECK(constant_only.diffusion_time() == constant_only.diffusion_time(constant_only.connected_component(4)));
+  for(double e : constant_only.diffusion_eccentricities()) MSC_CHECK(e == 0.);
 
   // a vertex in no face: a component of its own, at infinite distance
   Mesh with_isolated = msc_test::to_mesh<Mesh>(tet);
@@ -580,7 +608,8 @@ MSC_TEST_CASE("small/too_few_vertices_reduce_the_eigenpairs")
   MSC_CHECK(iso.number_of_eigenpairs() == 5);
   MSC_CHECK(std::isinf(iso.squared_distance(vid(0), lone)));
   MSC_CHECK(iso.diffusion_eccentricities()[iso.vertex_index(lone)] == 0.);
-  MSC_CHECK(relative_error(iso.eigenvalues()[2], dd.eigenvalues()[1]) < 1e-9);
+  MSC_CHECK(iso.number_of_eigenpairs(iso.connected_component(iso.vertex_index(lone))) == 1);
+  MSC_CHECK(relative_error(iso.eigenvalues(iso.connected_component(0))[1], dd.eigenvalues(0)[1]) < 1e-9);
 }
 
 MSC_TEST_CASE("invalid/rejected_with_clear_errors")
@@ -667,13 +696,28 @@ MSC_TEST_CASE("data/chicken_41_components")
   MSC::IO::read_reference_mesh(f.string(), tm);
   const Diffusion dd(tm);
   std::cout << "  chicken: " << dd.number_of_vertices() << " vertices, " << dd.number_of_connected_components()
-            << " components, smallest non-zero eigenvalue " << 0.25 / dd.default_diffusion_time() << std::endl;
+            << " components, " << dd.number_of_eigenpairs() << " eigenpairs, first non-zero eigenvalue of the largest "
+            << dd.eigenvalues(dd.largest_connected_component())[1] << std::endl;
   MSC_CHECK(dd.number_of_connected_components() == 41);
-  MSC_REQUIRE(dd.number_of_eigenpairs() == 100);
-  MSC_CHECK(std::count(dd.eigenvalues().begin(), dd.eigenvalues().end(), 0.) == 41);
-  MSC_CHECK(std::is_sorted(dd.eigenvalues().begin(), dd.eigenvalues().end()));
+  std::size_t total = 0;
+  for(std::size_t c = 0; c < 41; ++c)
+  {
+    const std::vector<double>& ev = dd.eigenvalues(c);
+    const std::size_t n = dd.component_vertices(c).size();
+    MSC_CHECK(ev.size() == (std::min)(n, std::size_t(100)));
+    MSC_CHECK(ev[0] == 0. && std::is_sorted(ev.begin(), ev.end()));
+    MSC_CHECK(n < 2 || ev[1] > 0.); // one zero per component
+    if(n >= 2) MSC_CHECK_CLOSE(dd.diffusion_time(c) * ev[1], 0.25, 1e-12);
+    total += ev.size();
+  }
+  MSC_CHECK(dd.number_of_eigenpairs() == total);
   MSC_CHECK(orthonormality_error(dd) < 1e-8);
-  for(double e : dd.diffusion_eccentricities()) MSC_CHECK(std::isfinite(e) && e >= 0.);
+  // every component of at least 2 vertices has non-constant modes: a positive eccentricity
+  for(std::size_t v = 0; v < dd.number_of_vertices(); ++v)
+  {
+    const double e = dd.diffusion_eccentricities()[v];
+    MSC_CHECK(std::isfinite(e) && (dd.component_vertices(dd.connected_component(v)).size() < 2 ? e == 0. : e > 0.));
+  }
 }
 
 MSC_TEST_CASE("data/horse_open_boundary")

@@ -164,11 +164,11 @@ using CGAL::parameters::get_parameter;
 /// \endcond
 
 #ifdef DOXYGEN_RUNNING
-/// Number of Laplace–Beltrami eigenpairs computed for the diffusion distance
-/// (an `unsigned int`; default 100, reduced automatically on small meshes).
+/// Number of Laplace–Beltrami eigenpairs computed for the diffusion distance, per connected
+/// component (an `unsigned int`; default 100, lowered to the number of vertices of a small component).
 template <typename K> unspecified_type number_of_eigenpairs(const K& k);
-/// Diffusion time `t` of the heat kernel (a positive `double`; default scale-aware,
-/// see `Heat_kernel_diffusion_distance_3`).
+/// Diffusion time `t` of the heat kernel, for every connected component (a positive `double`;
+/// default scale-aware, each component its own, see `Heat_kernel_diffusion_distance_3`).
 template <typename K> unspecified_type diffusion_time(const K& k);
 /// Number of clusters `K` of the segmentation (an `unsigned int`; default 30).
 template <typename K> unspecified_type number_of_clusters(const K& k);

@@ -4,9 +4,8 @@
 // The smallest eigenpairs of L phi = lambda M phi (L cotangent stiffness, M lumped mass), one
 // connected component at a time (each block has exactly one zero eigenvalue, set exactly):
 // dense for small components, spectrum slicing for many eigenpairs of a large one, else
-// Spectra's shift-invert solver; eigenpairs are shared among components so that the result is
-// the N smallest of the whole mesh. The choices and their figures: the manual, "Diffusion
-// distance".
+// Spectra's shift-invert solver; each component keeps its own min(N, n_c) smallest eigenpairs,
+// stored in its own block. The choices and their figures: the manual, "Diffusion distance".
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SPECTRAL_LAPLACE_BELTRAMI_SPECTRUM_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_SPECTRAL_LAPLACE_BELTRAMI_SPECTRUM_H
@@ -33,7 +32,6 @@
 #include <string>
 #include <system_error>
 #include <thread>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -520,19 +518,28 @@ private:
   Eigen::VectorXd m_p_mass, m_sqrt_mass, m_inv_sqrt_mass;
 };
 
-/// The N smallest eigenpairs of the whole (block diagonal) operator.
-struct Laplace_beltrami_spectrum
+/// The eigenpairs of one connected component, in its own block of L and M.
+struct Component_spectrum
 {
-  std::vector<double> eigenvalues;             // ascending; one exact 0 per component
-  Eigen::MatrixXd eigenvectors;                // V x N, zero outside the pair's component
-  std::vector<std::size_t> eigenpair_component;
-  std::vector<char> eigenpair_is_constant;     // the constant mode of its component
-  std::vector<double> vertex_mass;             // the (floored) lumped mass used
-  std::vector<double> component_area;
+  std::vector<std::size_t> vertices; // the component's vertex indices, ascending: row r is vertices[r]
+  std::vector<double> eigenvalues;   // ascending; [0] is the constant mode's exact 0
+  Eigen::MatrixXd eigenvectors;      // vertices.size() x eigenvalues.size(), M-orthonormal
+  double area = 0.;                  // the sum of the (floored) masses of its vertices
 };
 
-/// `requested` is raised to the number of components (each one keeps its constant mode) and
-/// lowered to the number of vertices. `threads` (at least 1) bounds the threads of the solve.
+/// The smallest eigenpairs of the block diagonal operator, one block per component: O(V N) memory
+/// (a V x sum_c N_c matrix, zero outside each component, would be O(V C N)).
+struct Laplace_beltrami_spectrum
+{
+  std::vector<Component_spectrum> components;
+  std::vector<std::size_t> row;    // of each vertex, its row in its component's eigenvectors
+  std::vector<double> vertex_mass; // the (floored) lumped mass used
+};
+
+/// Component c keeps its min(`requested`, n_c) smallest eigenpairs (n_c its number of vertices),
+/// its constant mode included: the budget is per component, not shared, so that every component
+/// with at least two vertices has non-constant modes. `threads` (at least 1) bounds the threads
+/// of the solve.
 inline Laplace_beltrami_spectrum
 compute_laplace_beltrami_spectrum(const Eigen::SparseMatrix<double>& stiffness,
                                   const Eigen::VectorXd& mass_in,
@@ -541,6 +548,7 @@ compute_laplace_beltrami_spectrum(const Eigen::SparseMatrix<double>& stiffness,
                                   std::size_t requested,
                                   unsigned threads)
 {
+  CGAL_precondition(requested >= 1);
   const std::size_t nv = component.size();
   const std::size_t nc = number_of_components;
   Laplace_beltrami_spectrum result;
@@ -552,130 +560,65 @@ compute_laplace_beltrami_spectrum(const Eigen::SparseMatrix<double>& stiffness,
   Eigen::VectorXd mass = mass_in.cwiseMax(mass_floor * mean_mass);
   result.vertex_mass.assign(mass.data(), mass.data() + nv);
 
-  // vertices of each component, and local indices
-  std::vector<std::vector<std::size_t> > members(nc);
-  std::vector<Eigen::Index> local(nv);
+  // vertices of each component, and their rows
+  result.components.resize(nc);
+  result.row.resize(nv);
   for(std::size_t v = 0; v < nv; ++v)
   {
-    local[v] = static_cast<Eigen::Index>(members[component[v]].size());
-    members[component[v]].push_back(v);
+    Component_spectrum& s = result.components[component[v]];
+    result.row[v] = s.vertices.size();
+    s.vertices.push_back(v);
+    s.area += mass[static_cast<Eigen::Index>(v)];
   }
-  result.component_area.assign(nc, 0.);
-  for(std::size_t v = 0; v < nv; ++v)
-    result.component_area[component[v]] += mass[static_cast<Eigen::Index>(v)];
-  double total_area = 0.;
-  for(double a : result.component_area) total_area += a;
 
-  const std::size_t n_total = (std::min)(nv, (std::max)(requested, nc));
-
-  // blocks of L and M
-  auto block = [&](std::size_t c, Eigen::SparseMatrix<double>& lc, Eigen::VectorXd& mc) {
-    const std::vector<std::size_t>& vs = members[c];
-    const Eigen::Index n = static_cast<Eigen::Index>(vs.size());
-    std::vector<Eigen::Triplet<double> > triplets;
-    mc.resize(n);
-    for(Eigen::Index j = 0; j < n; ++j)
-    {
-      const Eigen::Index g = static_cast<Eigen::Index>(vs[static_cast<std::size_t>(j)]);
-      mc[j] = mass[g];
-      for(Eigen::SparseMatrix<double>::InnerIterator it(stiffness, g); it; ++it)
-        triplets.emplace_back(local[static_cast<std::size_t>(it.row())], j, it.value());
-    }
-    lc.resize(n, n);
-    lc.setFromTriplets(triplets.begin(), triplets.end());
-    lc.makeCompressed();
-  };
-
-  std::vector<Component_eigenpairs> pairs(nc);
-  std::vector<std::unique_ptr<Sparse_component_solver> > sparse(nc);
-  std::vector<Eigen::Index> wanted(nc, 0);
-  std::vector<bool> pending(nc, true);
   for(std::size_t c = 0; c < nc; ++c)
   {
-    const std::size_t n = members[c].size();
-    const double share = double(n_total) * result.component_area[c] / total_area;
-    const std::size_t k = (nc == 1) ? n_total
-                        : static_cast<std::size_t>(std::ceil(share * 1.1)) + 2; // Weyl share + margin
-    wanted[c] = static_cast<Eigen::Index>((std::min)(n, (std::max)(std::size_t(1), k)));
-  }
+    Component_spectrum& s = result.components[c];
+    const std::vector<std::size_t>& vs = s.vertices;
+    const Eigen::Index n = static_cast<Eigen::Index>(vs.size());
+    const Eigen::Index k = static_cast<Eigen::Index>((std::min)(vs.size(), requested));
 
-  for(;;)
-  {
-    for(std::size_t c = 0; c < nc; ++c)
+    // the blocks of L and M
+    Eigen::SparseMatrix<double> lc(n, n);
+    Eigen::VectorXd mc(n);
     {
-      if(!pending[c]) continue;
-      pending[c] = false;
-      const Eigen::Index n = static_cast<Eigen::Index>(members[c].size());
-      if(n <= static_cast<Eigen::Index>(dense_component_size) || 2 * wanted[c] + 1 > n)
+      std::vector<Eigen::Triplet<double> > triplets;
+      for(Eigen::Index j = 0; j < n; ++j)
       {
-        if(sparse[c])
-          pairs[c] = dense_component_eigenpairs(sparse[c]->stiffness(), sparse[c]->mass());
-        else
-        {
-          Eigen::SparseMatrix<double> lc; Eigen::VectorXd mc;
-          block(c, lc, mc);
-          pairs[c] = dense_component_eigenpairs(lc, mc);
-        }
-        sparse[c].reset();
+        const Eigen::Index g = static_cast<Eigen::Index>(vs[static_cast<std::size_t>(j)]);
+        mc[j] = mass[g];
+        for(Eigen::SparseMatrix<double>::InnerIterator it(stiffness, g); it; ++it)
+          triplets.emplace_back(static_cast<Eigen::Index>(result.row[static_cast<std::size_t>(it.row())]), j, it.value());
       }
-      else
-      {
-        if(!sparse[c])
-        {
-          Eigen::SparseMatrix<double> lc; Eigen::VectorXd mc;
-          block(c, lc, mc);
-          sparse[c].reset(new Sparse_component_solver(std::move(lc), std::move(mc), threads));
-        }
-        pairs[c] = sparse[c]->solve(wanted[c]);
-      }
+      lc.setFromTriplets(triplets.begin(), triplets.end());
+      lc.makeCompressed();
     }
 
-    // the n_total smallest over all components (ties: component, then index)
-    std::vector<std::tuple<double, std::size_t, Eigen::Index> > all;
-    for(std::size_t c = 0; c < nc; ++c)
-      for(Eigen::Index j = 0; j < pairs[c].values.size(); ++j)
-        all.emplace_back(pairs[c].values[j], c, j);
-    std::sort(all.begin(), all.end());
-    all.resize(n_total);
-    // (n_total <= sum of computed counts: every component computes >= 1 and the dense ones all)
-    const double cut = std::get<0>(all.back());
-
-    std::vector<Eigen::Index> selected(nc, 0);
-    for(const auto& s : all) ++selected[std::get<1>(s)];
-    bool again = false;
-    for(std::size_t c = 0; c < nc; ++c)
+    Component_eigenpairs e;
+    if(n <= static_cast<Eigen::Index>(dense_component_size) || 2 * k + 1 > n)
+      e = dense_component_eigenpairs(lc, mc); // all n pairs
+    else
     {
-      const Eigen::Index k = pairs[c].values.size();
-      if(pairs[c].complete || selected[c] < k || !(pairs[c].values[k - 1] < cut))
-        continue;
-      // every computed pair of c is below the cut: the next ones may be too, at most as many
-      // as the selected pairs of other components above c's largest
-      Eigen::Index above = 0;
-      for(const auto& s : all)
-        if(std::get<1>(s) != c && std::get<0>(s) > pairs[c].values[k - 1]) ++above;
-      wanted[c] = (std::min)(static_cast<Eigen::Index>(members[c].size()), k + above);
-      pending[c] = true;
-      again = true;
+      Sparse_component_solver solver(std::move(lc), std::move(mc), threads);
+      e = solver.solve(k);
     }
-    if(again) continue;
+    CGAL_assertion(e.values.size() >= k && e.values[0] == 0.);
 
-    result.eigenvalues.resize(n_total);
-    result.eigenpair_component.resize(n_total);
-    result.eigenpair_is_constant.resize(n_total);
-    result.eigenvectors = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(nv), static_cast<Eigen::Index>(n_total));
-    for(std::size_t i = 0; i < n_total; ++i)
+    // the constant mode first, then the others in ascending order (the solvers return them so;
+    // a stable sort only guards against a degenerate block's rounding), the k first kept
+    std::vector<Eigen::Index> order(static_cast<std::size_t>(e.values.size()));
+    for(std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<Eigen::Index>(i);
+    std::stable_sort(order.begin() + 1, order.end(),
+                     [&e](Eigen::Index a, Eigen::Index b) { return e.values[a] < e.values[b]; });
+    s.eigenvalues.resize(static_cast<std::size_t>(k));
+    s.eigenvectors.resize(n, k);
+    for(Eigen::Index i = 0; i < k; ++i)
     {
-      const std::size_t c = std::get<1>(all[i]);
-      const Eigen::Index j = std::get<2>(all[i]);
-      result.eigenvalues[i] = std::get<0>(all[i]);
-      result.eigenpair_component[i] = c;
-      result.eigenpair_is_constant[i] = (j == 0);
-      for(std::size_t r = 0; r < members[c].size(); ++r)
-        result.eigenvectors(static_cast<Eigen::Index>(members[c][r]), static_cast<Eigen::Index>(i))
-          = pairs[c].vectors(static_cast<Eigen::Index>(r), j);
+      s.eigenvalues[static_cast<std::size_t>(i)] = e.values[order[static_cast<std::size_t>(i)]];
+      s.eigenvectors.col(i) = e.vectors.col(order[static_cast<std::size_t>(i)]);
     }
-    return result;
   }
+  return result;
 }
 
 /// \endcond
