@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Generated meshes with known Laplace–Beltrami spectra, as polygon soups (points and
-// triangles): icospheres, cube-spheres and flat grids. Used by the diffusion-distance test,
-// benchmark and example.
+// triangles): icospheres, cube-spheres, ellipsoids and flat grids. Used by the diffusion-distance
+// and segmentation tests and the diffusion-distance benchmark.
 
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_TEST_DIFFUSION_TEST_MESHES_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_TEST_DIFFUSION_TEST_MESHES_H
@@ -119,6 +119,16 @@ inline Soup square_grid(int n, double side = 1.)
       else                 { s.triangles.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
                              s.triangles.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)}); }
     }
+  return s;
+}
+
+/// An ellipsoid of semi-axes a, b, c along x, y, z centred at `centre`: the unit icosphere of
+/// `levels` scaled along the axes. For `levels` >= 1 its tips centre + (+-a, 0, 0) are vertices.
+inline Soup ellipsoid(int levels, double a, double b, double c, const std::array<double, 3>& centre = {{0., 0., 0.}})
+{
+  Soup s = icosphere(levels);
+  for(auto& p : s.points)
+    p = {{centre[0] + a * p[0], centre[1] + b * p[1], centre[2] + c * p[2]}};
   return s;
 }
 

@@ -415,6 +415,123 @@ MSC_TEST_CASE("components/uneven_components_get_their_own_N_and_time")
   MSC_CHECK(dd.diffusion_time() == dd.diffusion_time(on_sphere));
 }
 
+namespace {
+
+// Component c of `dd` against the same component meshed alone (`alone`, one component, the same
+// named parameters): the same eigenvalues and time, and the same d_t^2, k_t and E_t at every
+// vertex; with `default_time`, the time is 1/(4 lambda_1(c)).
+void check_component_as_alone(const Diffusion& dd, std::size_t c, const Diffusion& alone, std::size_t offset,
+                              std::size_t budget, bool default_time)
+{
+  const std::size_t n = alone.number_of_vertices();
+  MSC_REQUIRE(alone.number_of_connected_components() == 1);
+  MSC_REQUIRE(dd.component_vertices(c).size() == n);
+  MSC_CHECK(dd.number_of_eigenpairs(c) == (std::min)(budget, n));
+  MSC_REQUIRE(dd.eigenvalues(c).size() == alone.eigenvalues(0).size());
+  MSC_CHECK(dd.eigenvalues(c)[0] == 0.);
+  for(std::size_t i = 1; i < dd.eigenvalues(c).size(); ++i)
+    MSC_CHECK(relative_error(dd.eigenvalues(c)[i], alone.eigenvalues(0)[i]) < 1e-9);
+  MSC_CHECK(relative_error(dd.diffusion_time(c), alone.diffusion_time()) < 1e-9);
+  if(default_time && n > 1) // its own 1/(4 lambda_1(c))
+    MSC_CHECK(relative_error(dd.diffusion_time(c) * dd.eigenvalues(c)[1], 0.25) < 1e-12);
+  std::vector<double> d, d_alone;
+  for(std::size_t source : {std::size_t(0), n / 2, n - 1})
+  {
+    dd.squared_distances_from(offset + source, d);
+    alone.squared_distances_from(source, d_alone);
+    const double scale = *std::max_element(d_alone.begin(), d_alone.end());
+    for(std::size_t v = 0; v < n; ++v) MSC_CHECK_CLOSE(d[offset + v], d_alone[v], 1e-9 * scale + 1e-300);
+    MSC_CHECK_CLOSE(dd.heat_kernel(offset + source, offset + n / 3), alone.heat_kernel(source, n / 3),
+                    1e-9 * std::abs(alone.heat_kernel(source, source)));
+  }
+  for(std::size_t v = 0; v < n; ++v)
+  {
+    const double e = alone.diffusion_eccentricities()[v];
+    MSC_CHECK_CLOSE(dd.diffusion_eccentricities()[offset + v], e, 1e-9 * e);
+    MSC_CHECK(n < 2 || e > 0.);
+  }
+}
+
+} // namespace
+
+// Known truth: the operator is block diagonal, so each component is an eigenproblem of its
+// own; with a budget of N pairs per component and a time per component, its spectrum and its
+// distances are those of the component alone, whatever the other components are. Spheres of
+// radii 2 and 1/4 (sparse solves; analytic l(l+1)/r^2), elongated ellipsoids of very different
+// sizes (dense solves) and a tetrahedron with fewer vertices than N.
+MSC_TEST_CASE("components/each_as_if_alone_own_budget_and_time")
+{
+  const std::size_t N = 30;
+  std::vector<Soup> parts = {msc_test::icosphere(4, 2.),                                  // 2562 vertices
+                             transformed(msc_test::icosphere(3, 0.25), 1., 0., {{6., 0., 0.}}), // 642
+                             msc_test::ellipsoid(2, 1.5, 0.3, 0.25, {{0., 5., 0.}}),       // 162 each
+                             msc_test::ellipsoid(2, 0.6, 0.1, 0.12, {{3., 5., 0.}}),
+                             msc_test::ellipsoid(2, 3., 0.5, 0.4, {{0., -6., 0.}}),
+                             msc_test::ellipsoid(2, 0.2, 0.05, 0.04, {{3., -3., 0.}})};
+  Soup tet;
+  tet.points = {{9, 1, 1}, {9, -1, -1}, {7, 1, -1}, {7, -1, 1}};
+  tet.triangles = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+  parts.push_back(tet);
+  Soup all;
+  std::vector<std::size_t> offset;
+  for(const Soup& p : parts)
+  {
+    offset.push_back(all.points.size());
+    all = msc_test::disjoint_union(all, p);
+  }
+  const Mesh tm = msc_test::to_mesh<Mesh>(all);
+  const Diffusion dd(tm, MSCP::number_of_eigenpairs(unsigned(N)));
+  MSC_REQUIRE(dd.number_of_connected_components() == parts.size());
+
+  std::size_t total = 0, stored = 0;
+  for(std::size_t k = 0; k < parts.size(); ++k)
+  {
+    const std::size_t c = dd.connected_component(offset[k]);
+    const Diffusion alone(msc_test::to_mesh<Mesh>(parts[k]), MSCP::number_of_eigenpairs(unsigned(N)));
+    check_component_as_alone(dd, c, alone, offset[k], N, true);
+    total += dd.number_of_eigenpairs(c);
+    stored += std::size_t(dd.eigenvectors(c).size());
+  }
+  MSC_CHECK(dd.number_of_eigenpairs() == 6 * N + 4); // the tetrahedron has 4 vertices
+  MSC_CHECK(total == dd.number_of_eigenpairs());
+  // the eigenvectors are stored by block: sum_c n_c N_c numbers, at most V N
+  MSC_CHECK(stored == (2562 + 642 + 4 * 162) * N + 4 * 4);
+  MSC_CHECK(orthonormality_error(dd) < 1e-8);
+
+  // the spheres: l(l+1)/r^2 (l = 0..2, to 1% on 642 vertices), and the default times r^2/8
+  for(std::size_t k : {std::size_t(0), std::size_t(1)})
+  {
+    const double r = k == 0 ? 2. : 0.25;
+    const std::size_t c = dd.connected_component(offset[k]);
+    for(std::size_t i = 1; i < 9; ++i)
+    {
+      const double l = std::floor(std::sqrt(double(i)));
+      MSC_CHECK(relative_error(dd.eigenvalues(c)[i], l * (l + 1.) / (r * r)) < 0.01);
+    }
+    MSC_CHECK(relative_error(dd.diffusion_time(c), r * r / 8.) < 0.01);
+  }
+  // diffusion_time(): that of the largest component, the big sphere
+  MSC_CHECK(dd.largest_connected_component() == dd.connected_component(0));
+  MSC_CHECK(dd.diffusion_time() == dd.diffusion_time(dd.connected_component(0)));
+  MSC_CHECK(dd.default_diffusion_time() == dd.diffusion_time());
+
+  // one given time applies to every component, as to each component alone
+  const double t = 0.01;
+  const Diffusion given(tm, MSCP::number_of_eigenpairs(unsigned(N), MSCP::diffusion_time(t)));
+  Diffusion set = dd;
+  set.set_diffusion_time(t);
+  for(std::size_t k = 0; k < parts.size(); ++k)
+  {
+    const std::size_t c = dd.connected_component(offset[k]);
+    MSC_CHECK(given.diffusion_time(c) == t && set.diffusion_time(c) == t);
+    MSC_CHECK(given.default_diffusion_time(c) == dd.diffusion_time(c));
+    const Diffusion alone(msc_test::to_mesh<Mesh>(parts[k]), MSCP::number_of_eigenpairs(unsigned(N), MSCP::diffusion_time(t)));
+    check_component_as_alone(given, c, alone, offset[k], N, false);
+    for(std::size_t v = 0; v < alone.number_of_vertices(); ++v)
+      MSC_CHECK(set.diffusion_eccentricities()[offset[k] + v] == given.diffusion_eccentricities()[offset[k] + v]);
+  }
+}
+
 // Spectrum slicing (windows around several shifts, stitched by inertia counts) against a dense
 // solve and the single-window solve, eigenvalue by eigenvalue, on spheres whose clusters of
 // near-multiple (cube-sphere) and exactly multiple (icosphere, icosahedral symmetry)

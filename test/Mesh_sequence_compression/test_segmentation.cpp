@@ -7,6 +7,7 @@
 // invariance, determinism, motion-aware refinement, the command-line sub-command.
 
 #include "test_support.h"
+#include "diffusion_test_meshes.h"
 #include "transformed_sequence.h"
 #include "sample_sequence.h"
 
@@ -28,6 +29,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -363,6 +365,57 @@ MSC_TEST_CASE("segmentation/multiple_components")
   }
 }
 
+// Known truth: each connected component is segmented as if alone (its own eigenpairs and
+// diffusion time), so on a mesh of 42 disjoint elongated ellipsoids of very different sizes
+// (half-lengths 0.3 to 7, aspect 3 to 5) mu (eq. 1) varies on every component, and the feature
+// points of every ellipsoid are its two tips, the two maxima of its diffusion eccentricity.
+// (With the 50 eigenpairs shared by the whole mesh, the 42 components had 8 non-constant modes
+// between them: the eccentricity and mu were identically 0 on most, and every vertex that was
+// first of its neighbourhood in the sweep became a feature point.)
+MSC_TEST_CASE("segmentation/many_elongated_components_each_get_mu_and_both_tips")
+{
+  const std::size_t C = 42;
+  msc_test::Soup all;
+  std::vector<std::size_t> first(1, 0); // component k: vertices [first[k], first[k + 1])
+  std::vector<double> half_length;
+  std::vector<std::array<Point, 2> > tips;
+  for(std::size_t k = 0; k < C; ++k) {
+    const double a = 0.3 * std::pow(1.08, double(k)), b = a / (3. + 0.5 * double(k % 5));
+    const std::array<double, 3> centre = {{20. * double(k % 7), 20. * double(k / 7), 0.}};
+    all = msc_test::disjoint_union(all, msc_test::ellipsoid(k % 6 == 0 ? 3 : 2, a, b, 0.8 * b, centre));
+    first.push_back(all.points.size());
+    half_length.push_back(a);
+    tips.push_back({{Point(centre[0] - a, centre[1], centre[2]), Point(centre[0] + a, centre[1], centre[2])}});
+  }
+  const Mesh m = msc_test::to_mesh<Mesh>(all);
+  const Segmentation seg(m, MSC::parameters::number_of_clusters(unsigned(2 * C)).refine_boundaries(false));
+  MSC_REQUIRE(seg.statistics().components == C);
+  MSC_CHECK(seg.statistics().eigenpairs == C * 50); // 50 per component
+  std::vector<std::vector<Point> > features(C);
+  for(std::size_t f : seg.feature_point_indices()) {
+    const std::size_t k = std::size_t(std::upper_bound(first.begin(), first.end(), f) - first.begin()) - 1;
+    features[k].push_back(m.point(Vertex(Mesh::size_type(f))));
+  }
+  const std::vector<double>& mu = seg.scalar_function();
+  std::size_t constant = 0, tips_missed = 0, not_two = 0;
+  for(std::size_t k = 0; k < C; ++k) {
+    if(features[k].size() != 2) ++not_two;
+    const auto range = std::minmax_element(mu.begin() + std::ptrdiff_t(first[k]), mu.begin() + std::ptrdiff_t(first[k + 1]));
+    if(!(*range.second - *range.first > 0.1 * *range.second)) ++constant;
+    for(const Point& tip : tips[k]) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for(const Point& p : features[k]) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(p, tip)));
+      if(!(nearest < 0.1 * half_length[k])) ++tips_missed;
+    }
+  }
+  std::cout << "  42 ellipsoids: " << constant << " components with a (nearly) constant mu, " << tips_missed
+            << " of 84 tips without a feature point, " << not_two << " components without exactly 2 feature points ("
+            << seg.feature_point_indices().size() << " in all)" << std::endl;
+  MSC_CHECK(constant == 0);
+  MSC_CHECK(tips_missed == 0);
+  MSC_CHECK(not_two == 0);
+}
+
 MSC_TEST_CASE("segmentation/deterministic")
 {
   const Mesh& m = body();
@@ -569,6 +622,21 @@ MSC_TEST_CASE("data/chicken_one_cluster_per_component")
   MSC_CHECK(seg.statistics().components == 41);
   MSC_CHECK(seg.number_of_clusters() == 41);
   MSC_CHECK(clusters_connected(m, seg.cluster_of_vertex(), 41));
+  // every component has its own eigenpairs: mu varies on each (it was 0 on most of them when
+  // the 50 eigenpairs were shared by the mesh)
+  const CGAL::Heat_kernel_diffusion_distance_3<Mesh> dd(m, MSC::parameters::number_of_eigenpairs(50u));
+  MSC_REQUIRE(dd.number_of_connected_components() == 41);
+  std::vector<double> lo(41, std::numeric_limits<double>::infinity()), hi(41, -std::numeric_limits<double>::infinity());
+  for(std::size_t v = 0; v < dd.number_of_vertices(); ++v) {
+    const std::size_t c = dd.connected_component(v);
+    lo[c] = std::min(lo[c], seg.scalar_function()[v]);
+    hi[c] = std::max(hi[c], seg.scalar_function()[v]);
+  }
+  std::size_t constant = 0;
+  for(std::size_t c = 0; c < 41; ++c)
+    if(!(hi[c] - lo[c] > 1e-6 * hi[c])) ++constant;
+  std::cout << "  chicken: " << constant << " of 41 components with a constant mu" << std::endl;
+  MSC_CHECK(constant == 0);
   const Segmentation more(m, MSC::parameters::number_of_clusters(60u));
   MSC_CHECK(more.number_of_clusters() == 60);
   MSC_CHECK(clusters_connected(m, more.cluster_of_vertex(), 60));
