@@ -321,7 +321,7 @@ public:
   const std::vector<double>& scalar_function() const { return mu_; }
   /// \f$K_{min}\f$ by vertex index (empty when boundaries were not refined)
   const std::vector<double>& minimum_curvature() const { return kmin_; }
-  /// the Reeb graph, its edges carrying the refined levels of their boundaries
+  /// the Reeb graph of \f$\mu\f$ (steps 1–3)
   const Reeb_graph& reeb_graph() const { return graph_; }
   /// the figures of the segmentation
   const Statistics& statistics() const { return stats_; }
