@@ -285,31 +285,25 @@ refine_boundaries_by_concavity(const Indexed_mesh& m, const std::vector<double>&
     const double h = d / double(opt.steps);
     const long S = long(opt.steps);
     // candidates in order of distance to mu_c: 0, -1, 1, -2, 2, ...
-    std::vector<std::pair<long, double> > candidates;
-    std::vector<double> lengths;
+    struct Candidate { long j; double concavity, length; };
+    std::vector<Candidate> candidates;
     double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
     for(long k = 0; k <= 2 * S; ++k) {
       const long j = (k % 2 == 0) ? k / 2 : -(k + 1) / 2;
       const double e = energy(c + double(j) * h);
       ++result.iterations;
-      candidates.emplace_back(j, e);
-      lengths.push_back(energy.length());
+      candidates.push_back({j, e, energy.length()});
       if(std::isfinite(e)) { lowest = (std::min)(lowest, e); highest = (std::max)(highest, e); }
     }
     if(!std::isfinite(lowest)) continue;
     // energies within 1 % of their spread are ties, won by the candidate nearest to mu_c: a
     // rounding of the input (another unit, another origin) must not flip the choice
     const double tie = 0.01 * (highest - lowest);
-    long best_j = 0;
-    double best = candidates.front().second, best_length = lengths.front();
-    for(std::size_t i = 0; i < candidates.size(); ++i)
-      if(candidates[i].second <= lowest + tie) {
-        best_j = candidates[i].first; best = candidates[i].second; best_length = lengths[i];
-        break;
-      }
-    if(best_j == 0 || !(best < -tie) || !(best < candidates.front().second - tie)
-       || !(best * best_length < -2 * 3.14159265358979323846)) continue;
-    const double level = c + double(best_j) * h;
+    const Candidate& best = *std::find_if(candidates.begin(), candidates.end(),
+                                          [&](const Candidate& x) { return x.concavity <= lowest + tie; });
+    if(best.j == 0 || !(best.concavity < -tie) || !(best.concavity < candidates.front().concavity - tie)
+       || !(best.concavity * best.length < -2 * 3.14159265358979323846)) continue;
+    const double level = c + double(best.j) * h;
     ++result.boundaries_moved;
     for(std::size_t v : region) {
       const std::size_t k = mu[v] < level ? A : B;
