@@ -42,14 +42,16 @@ target_include_directories(Mesh_sequence_compression INTERFACE
 target_link_libraries(Mesh_sequence_compression INTERFACE
   CGAL::CGAL CGAL::Eigen3_support Spectra::Spectra Threads::Threads)
 target_compile_features(Mesh_sequence_compression INTERFACE cxx_std_17)
-# Bit-exact codec: the encoder's prediction and the decoder's must agree to the last bit,
-# whatever the optimisation level, so no fused multiply-add contraction (GCC contracts by
-# default in its GNU modes, Clang within expressions). Lossless streams would otherwise not
-# decode exactly, across builds or machines. INTERFACE on purpose: it applies to every source
-# of a consumer's target; consumers building without CMake pass -ffp-contract=off themselves
-# (README, "Using the library"; manual, Codec chapter).
-target_compile_options(Mesh_sequence_compression INTERFACE
-  $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
+# The codec is bit-exact whatever its consumer's flags: no product of its prediction and
+# reconstruction paths can be fused into a multiply-add (internal/support/rounded_arithmetic.h;
+# the test decoder_under_consumer_flags builds the decoder with GCC and Clang at -O0, -O3 and
+# -O3 -ffp-contract=fast -march=native), so the target imposes no option on its consumers.
+# The package's own programs are built without contraction all the same: the encoder's other
+# floating-point decisions (segmentation, rate control) then round alike on every machine, which
+# keeps the golden streams' re-encoding check (test/.../golden/README.md) meaningful.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  add_compile_options($<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
+endif()
 
 # ---------------------------------------------------------------- install
 include(GNUInstallDirs)

@@ -42,8 +42,8 @@ endif()
 message(STATUS "Python module: mesh_sequence_compression for ${Python3_EXECUTABLE} (Python ${Python3_VERSION}, pybind11 ${pybind11_VERSION})")
 
 # No link-time optimisation (pybind11's default in Release builds): the module is one
-# translation unit, and the codec's bit-exactness rests on -ffp-contract=off holding for
-# every function, which options merged at link time need not keep.
+# translation unit, so it would gain little for its build time. (The codec's bit-exactness
+# does not depend on it: internal/support/rounded_arithmetic.h.)
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(mesh_sequence_compression mesh_sequence_compression_module.cpp)
 target_link_libraries(mesh_sequence_compression PRIVATE CGAL::Mesh_sequence_compression)

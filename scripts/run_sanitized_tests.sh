@@ -3,8 +3,8 @@
 # Hostile-input checks:
 #  1. builds the test suite (and the tools its command-line tests run) with AddressSanitizer
 #     and UndefinedBehaviorSanitizer (MSC_SANITIZE=ON; clang++, else g++) and runs it through
-#     CTest (the documentation, install and decoder-dependency tests are left to
-#     run_tests.sh: no code of ours runs in them);
+#     CTest (the documentation, install, decoder-dependency and consumer-flags tests are left
+#     to run_tests.sh: they build with their own flags, or run no code of ours);
 #  2. builds the decoder fuzzer (MSC_FUZZ=ON, clang++ and libFuzzer), writes its seed corpus
 #     (valid streams of the shipped sample), replays the seeds and the stored reproducers,
 #     and fuzzes for MSC_FUZZ_SECONDS seconds (default 60); any finding fails the script and
@@ -44,7 +44,7 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # run code the other cases run (the search over K runs in data/rate control's first encodes),
 # with other numbers, and took most of test_codec_shared_data's 22 minutes under the sanitizers.
 export MSC_SKIP_CASES=${MSC_SKIP_CASES:-"data/invariance|data/rate-distortion regression guard|data/quality targets|data/number of clusters"}
-ctest --test-dir "$asan_build" --output-on-failure -j "$jobs" -E '^(doc_no_warnings|install_and_consume|decoder_needs_no_encoder)$'
+ctest --test-dir "$asan_build" --output-on-failure -j "$jobs" -E '^(doc_no_warnings|install_and_consume|decoder_needs_no_encoder|decoder_under_consumer_flags)$'
 fi
 [ "$step" = tests ] && exit 0
 

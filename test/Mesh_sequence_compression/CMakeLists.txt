@@ -70,6 +70,25 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
                    "-DINCLUDES=$<JOIN:$<TARGET_PROPERTY:msc_decoder_only_probe,INCLUDE_DIRECTORIES>,|>"
                    "-DDEFINITIONS=$<JOIN:$<TARGET_PROPERTY:msc_decoder_only_probe,COMPILE_DEFINITIONS>,|>"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/decoder_only/check_decoder_dependencies.cmake)
+  # The decoder as consumers compile it: GCC and Clang (those found), -O0, -O3 and -O3
+  # -ffp-contract=fast -march=native, without the package's -ffp-contract=off; the same bits
+  # every time (contraction probes, golden streams' digests, the lossless round trip of a
+  # sample the tool encodes). About a minute: 6 small builds.
+  find_program(MSC_GXX NAMES g++)
+  find_program(MSC_CLANGXX NAMES clang++)
+  set(msc_sample_round_trip "")
+  if(TARGET mesh_sequence_codec AND TARGET make_sample_sequence)
+    set(msc_sample_round_trip -DTOOL=$<TARGET_FILE:mesh_sequence_codec> -DSAMPLE=$<TARGET_FILE:make_sample_sequence>)
+  endif()
+  add_test(NAME decoder_under_consumer_flags
+           COMMAND ${CMAKE_COMMAND} "-DCOMPILERS=${MSC_GXX}|${MSC_CLANGXX}"
+                   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/decoder_only/consumer_build.cpp
+                   "-DINCLUDES=$<JOIN:$<TARGET_PROPERTY:msc_decoder_only_probe,INCLUDE_DIRECTORIES>,|>"
+                   "-DDEFINITIONS=$<JOIN:$<TARGET_PROPERTY:msc_decoder_only_probe,COMPILE_DEFINITIONS>,|>"
+                   -DGOLDEN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/golden
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/decoder_under_consumer_flags
+                   ${msc_sample_round_trip}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/decoder_only/check_consumer_flags.cmake)
 endif()
 
 # The command-line tool, end to end on the shipped sample. glTF output exists when the tool

@@ -14,6 +14,7 @@
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
 #include <CGAL/Mesh_sequence_compression/internal/mesh/vertex_adjacency.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/chunk_index.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/rounded_arithmetic.h>
 
 #include <CGAL/assertions.h>
 
@@ -139,12 +140,12 @@ struct Motion_model
       const double* c = cluster_centre.data() + 3 * k;
       const double eL = e / cluster_radius[k];
       for(int r = 0; r < 3; ++r) {
-        const double L0 = (r == 0 ? 1.0 : 0.0) + double(q[3 * r]) * eL;
-        const double L1 = (r == 1 ? 1.0 : 0.0) + double(q[3 * r + 1]) * eL;
-        const double L2 = (r == 2 ? 1.0 : 0.0) + double(q[3 * r + 2]) * eL;
-        const double d = double(q[9 + r]) * e;
+        const double L0 = (r == 0 ? 1.0 : 0.0) + rounded_product(double(q[3 * r]), eL);
+        const double L1 = (r == 1 ? 1.0 : 0.0) + rounded_product(double(q[3 * r + 1]), eL);
+        const double L2 = (r == 2 ? 1.0 : 0.0) + rounded_product(double(q[3 * r + 2]), eL);
+        const double d = rounded_product(double(q[9 + r]), e);
         // y = L (x - c) + c + d
-        const double Lc = L0 * c[0] + L1 * c[1] + L2 * c[2];
+        const double Lc = (rounded_product(L0, c[0]) + rounded_product(L1, c[1])) + rounded_product(L2, c[2]);
         A[4 * r] = L0;
         A[4 * r + 1] = L1;
         A[4 * r + 2] = L2;
@@ -164,7 +165,7 @@ struct Motion_model
   {
     const double d = weight_step();
     weights.resize(q_weights.size());
-    for(std::size_t i = 0; i < q_weights.size(); ++i) weights[i] = double(q_weights[i]) * d;
+    for(std::size_t i = 0; i < q_weights.size(); ++i) weights[i] = rounded_product(double(q_weights[i]), d);
   }
 };
 
@@ -178,9 +179,9 @@ inline void predict_frame(const Motion_model& m, const double* frame0, std::size
     const double x = frame0[3 * v], y = frame0[3 * v + 1], z = frame0[3 * v + 2];
     const std::uint32_t own = m.cluster[v];
     const double* A = T + 12 * std::size_t(own);
-    double p0 = A[0] * x + A[1] * y + A[2] * z + A[3];
-    double p1 = A[4] * x + A[5] * y + A[6] * z + A[7];
-    double p2 = A[8] * x + A[9] * y + A[10] * z + A[11];
+    double p0 = rounded_dot3(A, x, y, z) + A[3];
+    double p1 = rounded_dot3(A + 4, x, y, z) + A[7];
+    double p2 = rounded_dot3(A + 8, x, y, z) + A[11];
     if(m.has_weights[v]) {
       const std::vector<std::uint32_t>& c = m.candidates[own];
       const double* w = m.weights.data() + m.weight_offset[v];
@@ -188,9 +189,9 @@ inline void predict_frame(const Motion_model& m, const double* frame0, std::size
       for(std::size_t j = 0; j < c.size(); ++j) {
         if(w[j] == 0) continue;
         const double* B = T + 12 * std::size_t(c[j]);
-        s0 += w[j] * ((B[0] * x + B[1] * y + B[2] * z + B[3]) - p0);
-        s1 += w[j] * ((B[4] * x + B[5] * y + B[6] * z + B[7]) - p1);
-        s2 += w[j] * ((B[8] * x + B[9] * y + B[10] * z + B[11]) - p2);
+        s0 += rounded_product(w[j], (rounded_dot3(B, x, y, z) + B[3]) - p0);
+        s1 += rounded_product(w[j], (rounded_dot3(B + 4, x, y, z) + B[7]) - p1);
+        s2 += rounded_product(w[j], (rounded_dot3(B + 8, x, y, z) + B[11]) - p2);
       }
       p0 += s0;
       p1 += s1;
@@ -213,7 +214,7 @@ inline void set_scale(Motion_model& m, const double* frame0)
     hi[i % 3] = (std::max)(hi[i % 3], frame0[i]);
   }
   double d2 = 0;
-  for(int a = 0; a < 3; ++a) d2 += (hi[a] - lo[a]) * (hi[a] - lo[a]);
+  for(int a = 0; a < 3; ++a) d2 += rounded_product(hi[a] - lo[a], hi[a] - lo[a]);
   if(!std::isfinite(d2))
     throw Invalid_input_error("Mesh_sequence_encoder: the bounding box of frame 0 is too large to be represented "
                               "(coordinates near the floating-point limits)");
@@ -238,7 +239,7 @@ inline void set_cluster_geometry(Motion_model& m, const double* frame0)
     const std::uint32_t k = m.cluster[v];
     for(int a = 0; a < 3; ++a) {
       const double d = frame0[3 * v + a] - m.cluster_centre[3 * k + a];
-      m.cluster_radius[k] += d * d;
+      m.cluster_radius[k] += rounded_product(d, d);
     }
   }
   const double e = m.position_step();

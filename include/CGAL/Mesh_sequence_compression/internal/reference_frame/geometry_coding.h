@@ -12,6 +12,7 @@
 #include <CGAL/Mesh_sequence_compression/exceptions.h>
 #include <CGAL/Mesh_sequence_compression/internal/entropy_coding/Range_coder.h>
 #include <CGAL/Mesh_sequence_compression/internal/reference_frame/mesh_indexing.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/rounded_arithmetic.h>
 
 #include <algorithm>
 #include <array>
@@ -58,7 +59,7 @@ struct Quantization_grid
     return static_cast<std::int32_t>(t);
   }
   /// position of level `q` on axis `a` (the only dequantization formula of the package).
-  double dequantize(std::int32_t q, int a) const { return lo[a] + static_cast<double>(q) * step(a); }
+  double dequantize(std::int32_t q, int a) const { return lo[a] + rounded_product(static_cast<double>(q), step(a)); }
 
   /// the bounding box of `V` points `xyz`, with `bits` bits per axis.
   /// \throws Invalid_input_error on a non-finite coordinate or extent, or bits outside [4, 24].

@@ -127,6 +127,7 @@ inline double lossless_predict(unsigned mode, const Vertex_adjacency& adj, const
   const std::size_t j = 3 * v + a;
   switch(mode) {
   case lossless_temporal: return in.motion[j] + in.previous[j];
+  // 2 r is exact: fused into a multiply-add or not, 2 r - r' is the same double
   case lossless_temporal2: return in.motion[j] + (2 * in.previous[j] - in.previous2[j]);
   case lossless_spatial:
   case lossless_spatiotemporal:

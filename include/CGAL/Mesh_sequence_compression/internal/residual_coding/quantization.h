@@ -8,6 +8,8 @@
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_RESIDUAL_CODING_QUANTIZATION_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_RESIDUAL_CODING_QUANTIZATION_H
 
+#include <CGAL/Mesh_sequence_compression/internal/support/rounded_arithmetic.h>
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -31,7 +33,7 @@ inline void reconstruct_frame(const double* prediction, const std::int32_t* valu
                               double* out)
 {
   for(std::size_t v = 0; v < V; ++v)
-    for(int a = 0; a < 3; ++a) out[3 * v + a] = prediction[3 * v + a] + double(values[3 * v + a]) * step[a];
+    for(int a = 0; a < 3; ++a) out[3 * v + a] = prediction[3 * v + a] + rounded_product(double(values[3 * v + a]), step[a]);
 }
 
 } // namespace internal

@@ -21,6 +21,7 @@
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/chunk_index.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/stream_header.h>
 #include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/rounded_arithmetic.h>
 
 #include <algorithm>
 #include <cmath>
@@ -67,10 +68,10 @@ inline Basis_group dequantize_basis_group(const Basis_group_levels& q, std::size
   for(std::size_t j = 0; j < k; ++j) {
     const double unit = std::ldexp(1.0, -int(q.bits[j]));
     for(std::size_t a = 0; a < 3; ++a)
-      for(std::size_t t = 0; t < n; ++t) g.rows[(t * 3 + a) * k + j] = double(q.basis[(j * 3 + a) * n + t]) * unit;
+      for(std::size_t t = 0; t < n; ++t) g.rows[(t * 3 + a) * k + j] = rounded_product(double(q.basis[(j * 3 + a) * n + t]), unit);
   }
   g.coefficients.resize(V * k);
-  for(std::size_t i = 0; i < V * k; ++i) g.coefficients[i] = double(q.coefficients[i]) * q.step;
+  for(std::size_t i = 0; i < V * k; ++i) g.coefficients[i] = rounded_product(double(q.coefficients[i]), q.step);
   return g;
 }
 
@@ -87,9 +88,9 @@ inline void add_basis_contribution(const Basis_group& g, std::size_t t, std::siz
     const double* c = g.coefficients.data() + v * k;
     double x = 0, y = 0, z = 0;
     for(std::size_t j = 0; j < k; ++j) {
-      x += c[j] * bx[j];
-      y += c[j] * by[j];
-      z += c[j] * bz[j];
+      x += rounded_product(c[j], bx[j]);
+      y += rounded_product(c[j], by[j]);
+      z += rounded_product(c[j], bz[j]);
     }
     xyz[3 * v] += x;
     xyz[3 * v + 1] += y;

@@ -14,6 +14,7 @@
 
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/chunk_index.h>
 #include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
+#include <CGAL/Mesh_sequence_compression/internal/support/rounded_arithmetic.h>
 
 #include <array>
 #include <cmath>
@@ -36,12 +37,14 @@ public:
   /// \pre `q` is finite and not zero (it is normalized here)
   explicit Principal_axes(const std::array<double, 4>& q) : q_(q)
   {
-    const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    const double n = std::sqrt(rounded_dot3(q.data(), q[0], q[1], q[2]) + rounded_product(q[3], q[3]));
     for(double& c : q_) c /= n;
     const double w = q_[0], x = q_[1], y = q_[2], z = q_[3];
-    m_ = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
-           2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-           2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
+    // every product rounded (rounded_arithmetic.h): the decoder's matrix is the encoder's
+    auto p = [](double a, double b) { return rounded_product(a, b); };
+    m_ = {{1 - 2 * (p(y, y) + p(z, z)), 2 * (p(x, y) - p(w, z)), 2 * (p(x, z) + p(w, y)),
+           2 * (p(x, y) + p(w, z)), 1 - 2 * (p(x, x) + p(z, z)), 2 * (p(y, z) - p(w, x)),
+           2 * (p(x, z) - p(w, y)), 2 * (p(y, z) + p(w, x)), 1 - 2 * (p(x, x) + p(y, y))}};
   }
 
   const std::array<double, 4>& quaternion() const { return q_; }
@@ -59,7 +62,8 @@ private:
     for(std::size_t i = 0; i < n; ++i, xyz += 3) {
       const double p[3] = {xyz[0], xyz[1], xyz[2]};
       for(std::size_t a = 0; a < 3; ++a)
-        xyz[a] = m_[a * row] * p[0] + m_[a * row + column] * p[1] + m_[a * row + 2 * column] * p[2];
+        xyz[a] = (rounded_product(m_[a * row], p[0]) + rounded_product(m_[a * row + column], p[1]))
+                 + rounded_product(m_[a * row + 2 * column], p[2]);
     }
   }
 
@@ -87,7 +91,7 @@ inline Principal_axes read_principal_axes_section(const std::uint8_t* data, std:
   for(double& c : q) {
     c = r.read_f64();
     if(!std::isfinite(c)) r.fail("a non-finite quaternion component");
-    n += c * c;
+    n += rounded_product(c, c);
   }
   if(!r.at_end()) r.fail("bytes after the quaternion");
   if(!(std::abs(n - 1) <= 1e-9)) r.fail("not a unit quaternion");

@@ -1,0 +1,22 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Included by the decoder-only checks: the compiler arguments -I... -D... (then options as
+# given) from the |-separated INCLUDES, DEFINITIONS and OPTIONS their test passes.
+#   msc_compile_arguments(OUT)
+function(msc_compile_arguments out)
+  set(args "")
+  foreach(pair "INCLUDES;-I" "DEFINITIONS;-D" "OPTIONS;")
+    list(GET pair 0 variable)
+    list(LENGTH pair n)
+    set(prefix "")
+    if(n GREATER 1)
+      list(GET pair 1 prefix)
+    endif()
+    string(REPLACE "|" ";" values "${${variable}}")
+    foreach(value IN LISTS values)
+      if(value)
+        list(APPEND args "${prefix}${value}")
+      endif()
+    endforeach()
+  endforeach()
+  set(${out} "${args}" PARENT_SCOPE)
+endfunction()
