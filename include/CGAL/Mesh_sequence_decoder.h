@@ -21,6 +21,8 @@
 #include <CGAL/Mesh_sequence_compression/internal/mesh/vertex_adjacency.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/principal_axes.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/quality_target.h>
+#include <CGAL/Mesh_sequence_compression/internal/stream_format/frame_timing.h>
+#include <CGAL/Mesh_sequence_compression/Frame_timing.h>
 #include <CGAL/Mesh_sequence_compression/parameters.h>
 
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -68,7 +70,7 @@ public:
   struct Section
   {
     /// `header`, `reference_mesh`, `key_vector`, `transforms`, `weights`, `residuals`, `residual_basis`,
-    /// `principal_axes` or `quality_target`
+    /// `principal_axes`, `quality_target` or `frame_timing`
     std::string name;
     /// its size in bytes
     std::size_t bytes;
@@ -158,6 +160,19 @@ public:
     std::lock_guard<std::mutex> lock(state_->mutex);
     return MSCI::read_quality_target_section(payload_locked(MSCI::quality_target_section),
                                              length(MSCI::quality_target_section));
+  }
+  /// returns the timing of the frames the stream keeps (the encoder's named parameter `frame_timing`):
+  /// the input's PC2 start frame and sample rate or MDD frame times, bit for bit, or the default
+  /// `Frame_timing()` for a stream without a frame_timing section (every stream before format version 6).
+  /// \throws Mesh_sequence_compression::Corrupted_stream_error if the stream's frame_timing section is corrupted
+  /// (a CRC mismatch, a value that is not finite, a number of frame times other than `number_of_frames()`).
+  Mesh_sequence_compression::Frame_timing frame_timing() const
+  {
+    namespace MSCI = Mesh_sequence_compression::internal;
+    if(header_.find(MSCI::frame_timing_section) == nullptr) return Mesh_sequence_compression::Frame_timing();
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    return MSCI::read_frame_timing_section(payload_locked(MSCI::frame_timing_section), length(MSCI::frame_timing_section),
+                                           header_.number_of_frames);
   }
   /// returns the size of the stream in bytes.
   std::size_t size_in_bytes() const { return bytes_->size(); }

@@ -189,6 +189,14 @@ public:
   ///     \cgalParamType{`bool`}
   ///     \cgalParamDefault{`false`}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{frame_timing}
+  ///     \cgalParamDescription{when each frame is shown, as the input's point cache stored it (the PC2 start frame
+  ///                           and sample rate, or the MDD frame times): kept in the stream, bit for bit, unless it is
+  ///                           the default (a `frame_timing` section, format version 6), and given back by
+  ///                           `Mesh_sequence_decoder::frame_timing()`; frame times must be one per frame encoded}
+  ///     \cgalParamType{`Mesh_sequence_compression::Frame_timing`}
+  ///     \cgalParamDefault{`Mesh_sequence_compression::Frame_timing()` (frame `k` at frame number `k`; no section)}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{number_of_clusters}
   ///     \cgalParamDescription{the number of clusters \f$K\f$ of the segmentation. When it is not given and
   ///                           `trajectory_basis` is `true`, the encoder chooses it by rate: it also codes the
@@ -326,6 +334,7 @@ public:
       bool(choose_parameter(get_parameter(np, MSC::internal_np::principal_axes), settings_.principal_axes));
     settings_.omit_connectivity =
       bool(choose_parameter(get_parameter(np, MSC::internal_np::omit_connectivity), settings_.omit_connectivity));
+    settings_.timing = choose_parameter(get_parameter(np, MSC::internal_np::frame_timing), MSC::Frame_timing());
     settings_.progress = choose_parameter(get_parameter(np, MSC::internal_np::progress_callback),
                                           std::function<void(const char*, double)>());
     settings_.threads = MSC::internal::number_of_threads(np);
@@ -410,6 +419,11 @@ public:
     relative_max_vertex_error_ = positive_target(fraction, "relative_max_vertex_error");
     settings_.target = Mesh_sequence_compression::Encoding_target_kind::max_vertex_error;
   }
+  /// sets the timing of the frames kept in the stream (named parameter `frame_timing`), for the
+  /// sequences encoded next.
+  void set_frame_timing(const Mesh_sequence_compression::Frame_timing& timing) { settings_.timing = timing; }
+  /// returns the timing of the frames kept in the stream (named parameter `frame_timing`).
+  const Mesh_sequence_compression::Frame_timing& frame_timing() const { return settings_.timing; }
   /// returns the target rate, in bits per vertex per frame (meaningless when `target_kind()` is not `rate`).
   double target_bpvf() const { return settings_.target_bpvf; }
   /// returns the kind of target the encoder meets (`rate` unless a quality target was given).
@@ -424,8 +438,8 @@ public:
   /// \returns the statistics of the encoding
   /// \throws Mesh_sequence_compression::Invalid_input_error if `frames` does not have the vertex and
   /// triangle counts of the reference mesh, has fewer than two frames or a non-finite coordinate, if
-  /// the target rate is below the minimum achievable rate (the message gives it), or, in lossless mode, if a
-  /// coordinate is not a float32 value.
+  /// the target rate is below the minimum achievable rate (the message gives it), if the frame timing has
+  /// frame times for another number of frames, or, in lossless mode, if a coordinate is not a float32 value.
   /// \throws Mesh_sequence_compression::IO_error if writing to `os` fails.
   Statistics encode(const Mesh_sequence_compression::Mesh_sequence& frames, std::ostream& os) const
   {
@@ -511,6 +525,10 @@ private:
   {
     namespace MSC = Mesh_sequence_compression;
     MSC::internal::check_sequence_for_encoding(seq, "Mesh_sequence_encoder");
+    if(settings_.timing.has_frame_times() && settings_.timing.frame_times().size() != seq.number_of_frames())
+      throw MSC::Invalid_input_error("Mesh_sequence_encoder: the frame timing has "
+                                     + std::to_string(settings_.timing.frame_times().size()) + " frame times, the sequence "
+                                     + std::to_string(seq.number_of_frames()) + " frames");
     if(settings_.lossless) MSC::internal::check_float32_for_lossless(seq, "Mesh_sequence_encoder");
     MSC::internal::Encoder_settings settings = settings_;
     if(relative_max_vertex_error_ > 0) {

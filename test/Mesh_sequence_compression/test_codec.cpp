@@ -1606,6 +1606,81 @@ MSC_TEST_CASE("quality targets: exclusive or invalid targets are refused; setter
   MSC_CHECK_THROWS(forged_decoder.encoding_target(), MSC::Corrupted_stream_error, "unknown kind");
 }
 
+MSC_TEST_CASE("frame timing: kept in the stream bit for bit (version 6), none for the default; refused when malformed")
+{
+  const MSC::Mesh_sequence seq = to_float32(sample()); // for the lossless encodings too
+  const std::size_t F = seq.number_of_frames();
+  const Surface_mesh sm = mesh_of<Surface_mesh>(seq);
+  typedef CGAL::Mesh_sequence_encoder<Surface_mesh> Encoder;
+  const std::vector<std::size_t> octants = octant_clusters(seq);
+  const auto clusters = CGAL::make_property_map(octants);
+  auto encode = [&](const MSC::Frame_timing* timing, bool lossless) {
+    const auto np = MSC::parameters::vertex_cluster_map(clusters).target_bpvf(4.0).lossless(lossless);
+    std::ostringstream os;
+    if(timing != nullptr) Encoder(sm, MSC::parameters::frame_timing(*timing, np)).encode(seq, os);
+    else Encoder(sm, np).encode(seq, os);
+    return to_bytes(os.str());
+  };
+  const std::vector<std::uint8_t> plain = encode(nullptr, false);
+  // the default timing, in either form, adds nothing: the bytes of a stream without timing
+  std::vector<float> thirtieths(F);
+  for(std::size_t k = 0; k < F; ++k) thirtieths[k] = float(double(k) / 30.0);
+  for(const MSC::Frame_timing& t : {MSC::Frame_timing(), MSC::Frame_timing(0.f, 1.f), MSC::Frame_timing(thirtieths)}) {
+    MSC_CHECK(t.is_default());
+    MSC_CHECK(encode(&t, false) == plain);
+  }
+  MSC_CHECK(CGAL::Mesh_sequence_decoder(plain).frame_timing() == MSC::Frame_timing());
+  // a PC2 timing and MDD times come back bit for bit, lossy and lossless, in a version 6 stream
+  std::vector<float> times(F);
+  for(std::size_t k = 0; k < F; ++k) times[k] = 0.1f * float(k * k) - 1e-7f; // uneven
+  for(bool lossless : {false, true})
+    for(const MSC::Frame_timing& t : {MSC::Frame_timing(101.f, 0.5f), MSC::Frame_timing(times)}) {
+      const std::vector<std::uint8_t> bytes = encode(&t, lossless);
+      const CGAL::Mesh_sequence_decoder d(bytes);
+      MSC_CHECK(d.format_version() == 6 && d.lossless() == lossless);
+      MSC_CHECK(d.frame_timing() == t);
+      MSC_CHECK(d.sections().back().name == "frame_timing");
+      MSC_CHECK(d.sections().back().bytes == (t.has_frame_times() ? 2 + 4 * F : 9));
+      if(!lossless) { // the rate control counted the section: the stream still meets its target
+        MSC_CHECK(d.bpvf() <= 4.0 * 1.01);
+        MSC_CHECK(MSC::kg_error(seq, d.decode()) > 0);
+      }
+      // the setter and the getter
+      Encoder e(sm, MSC::parameters::vertex_cluster_map(clusters).target_bpvf(4.0).lossless(lossless));
+      MSC_CHECK(e.frame_timing() == MSC::Frame_timing());
+      e.set_frame_timing(t);
+      MSC_CHECK(e.frame_timing() == t);
+      std::ostringstream os;
+      e.encode(seq, os);
+      MSC_CHECK(to_bytes(os.str()) == bytes);
+    }
+  // frame times for another number of frames are refused by the encoder
+  const MSC::Frame_timing short_times(std::vector<float>(F - 1, 0.f));
+  MSC_CHECK_THROWS(encode(&short_times, false), MSC::Invalid_input_error, "frame times, the sequence");
+  // the section in a version 5 stream is refused, even with every CRC right
+  const MSC::Frame_timing pc2(101.f, 0.5f);
+  std::vector<std::uint8_t> bytes = encode(&pc2, false);
+  std::vector<std::uint8_t> old = bytes;
+  old[4] = 5;
+  MSC_REQUIRE(msc_test::fix_stream_crcs(old));
+  MSC_CHECK_THROWS(CGAL::Mesh_sequence_decoder{old}, MSC::Corrupted_stream_error, "frame timing in a stream of version 5");
+  // a forged payload behind a right CRC: an unknown form, a non-finite value
+  const std::size_t at = bytes.size() - 9; // the last section
+  std::vector<std::uint8_t> forged = bytes;
+  forged[at] = 9;
+  MSC_REQUIRE(msc_test::fix_stream_crcs(forged));
+  MSC_CHECK_THROWS(CGAL::Mesh_sequence_decoder(forged).frame_timing(), MSC::Corrupted_stream_error, "unknown form");
+  forged = bytes;
+  forged[at + 4] = 0xFF; // the start frame's sign and exponent: a NaN
+  forged[at + 3] = 0xC0;
+  MSC_REQUIRE(msc_test::fix_stream_crcs(forged));
+  MSC_CHECK_THROWS(CGAL::Mesh_sequence_decoder(forged).frame_timing(), MSC::Corrupted_stream_error, "not finite");
+  // and a damaged one fails its CRC
+  forged = bytes;
+  forged[at + 1] ^= 1;
+  MSC_CHECK_THROWS(CGAL::Mesh_sequence_decoder(forged).frame_timing(), MSC::Corrupted_stream_error, "CRC mismatch");
+}
+
 MSC_TEST_CASE("data/rate control and round trips on the shared sequences, 2 to 12 bpvf")
 {
   const std::filesystem::path dir = msc_test::require_data_dir();

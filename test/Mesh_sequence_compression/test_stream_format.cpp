@@ -14,8 +14,10 @@
 #include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/principal_axes.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/quality_target.h>
+#include <CGAL/Mesh_sequence_compression/internal/stream_format/frame_timing.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -327,7 +329,7 @@ MSC_TEST_CASE("container/wrong_magic_and_version")
   MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "bad magic number");
   b = s.bytes;
   b[4] = MI::stream_format_version + 1;
-  MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "unsupported format version 6");
+  MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "unsupported format version 7");
   b[4] = 1;
   MSC_CHECK_THROWS(read(b), MSC::Corrupted_stream_error, "unsupported format version 1");
   b = s.bytes;
@@ -397,6 +399,60 @@ MSC_TEST_CASE("container/versions_and_the_residual_basis_section")
   s.header.residual_coder = MI::lossless_float_residual_coder;
   s.header.flags = MI::lossless_stream_flag;
   MSC_CHECK_THROWS(read(MI::write_stream(s.header, p)), MSC::Corrupted_stream_error, "lossless stream");
+}
+
+MSC_TEST_CASE("container/frame_timing_section: version 6 on, both forms bit for bit, malformed payloads refused")
+{
+  // Read from version 6 on (lossless streams included), covered by its CRC.
+  Test_stream s = test_stream();
+  std::vector<const MI::Section_payload*> p;
+  for(const auto& x : s.payloads) p.push_back(&x);
+  MI::Section_entry e;
+  e.id = MI::frame_timing_section;
+  s.header.sections.push_back(e);
+  const MI::Section_payload pc2 = MI::write_frame_timing_section(MSC::Frame_timing(-2.5f, 0.2f));
+  p.push_back(&pc2);
+  s.header.format_version = 5;
+  MSC_CHECK_THROWS(read(MI::write_stream(s.header, p)), MSC::Corrupted_stream_error, "frame timing in a stream of version 5");
+  s.header.format_version = 6;
+  MSC_CHECK(read(MI::write_stream(s.header, p)).find(MI::frame_timing_section) != nullptr);
+  MSC_CHECK(std::string(MI::section_name(MI::frame_timing_section)) == "frame_timing");
+  s.header.residual_coder = MI::lossless_float_residual_coder;
+  s.header.flags = MI::lossless_stream_flag;
+  MSC_CHECK(read(MI::write_stream(s.header, p)).find(MI::frame_timing_section) != nullptr);
+  // u8 form 1, f32 start, f32 rate: 9 bytes; u8 form 2, varint F, F x f32
+  MSC_CHECK(pc2.bytes.size() == 9 && pc2.bytes[0] == 1 && pc2.checked_prefix == 9);
+  const MSC::Frame_timing back = MI::read_frame_timing_section(pc2.bytes.data(), pc2.bytes.size(), 3);
+  MSC_CHECK(!back.has_frame_times() && back.start_frame() == -2.5f && back.sample_rate() == 0.2f);
+  const std::vector<float> times = {-0.f, std::numeric_limits<float>::denorm_min(), 1e30f};
+  const MI::Section_payload mdd = MI::write_frame_timing_section(MSC::Frame_timing(times));
+  MSC_CHECK(mdd.bytes.size() == 2 + 12 && mdd.bytes[0] == 2 && mdd.bytes[1] == 3);
+  const MSC::Frame_timing t = MI::read_frame_timing_section(mdd.bytes.data(), mdd.bytes.size(), 3);
+  MSC_CHECK(t.has_frame_times() && t.frame_times().size() == 3 && std::signbit(t.frame_times()[0])
+            && t.frame_times()[1] == times[1] && t.frame_times()[2] == times[2]);
+  // malformed: the count, the form, non-finite values, truncation, trailing bytes
+  MSC_CHECK_THROWS(MI::read_frame_timing_section(mdd.bytes.data(), mdd.bytes.size(), 4), MSC::Corrupted_stream_error,
+                   "3 frame times for the stream's 4 frames");
+  std::vector<std::uint8_t> bad = mdd.bytes;
+  bad[1] = 100; // 100 times announced, 3 present, for a stream of 100 frames
+  MSC_CHECK_THROWS(MI::read_frame_timing_section(bad.data(), bad.size(), 100), MSC::Corrupted_stream_error, "do not fit");
+  bad = mdd.bytes;
+  bad[2 + 4 + 3] = 0x7F; // frame 1: 0x7F800001, a NaN
+  bad[2 + 4 + 2] = 0x80;
+  MSC_CHECK_THROWS(MI::read_frame_timing_section(bad.data(), bad.size(), 3), MSC::Corrupted_stream_error,
+                   "time of frame 1 is not finite");
+  bad = pc2.bytes;
+  bad[8] = 0x7F; // rate: 0x7F..., with the exponent all ones (infinite or NaN)
+  bad[7] = 0x80;
+  MSC_CHECK_THROWS(MI::read_frame_timing_section(bad.data(), bad.size(), 3), MSC::Corrupted_stream_error, "not finite");
+  bad = pc2.bytes;
+  bad[0] = 3;
+  MSC_CHECK_THROWS(MI::read_frame_timing_section(bad.data(), bad.size(), 3), MSC::Corrupted_stream_error, "unknown form");
+  MSC_CHECK_THROWS(MI::read_frame_timing_section(pc2.bytes.data(), 5, 3), MSC::Corrupted_stream_error, "frame_timing");
+  MSC_CHECK_THROWS(MI::read_frame_timing_section(pc2.bytes.data(), 0, 3), MSC::Corrupted_stream_error, "frame_timing");
+  bad = pc2.bytes;
+  bad.push_back(0);
+  MSC_CHECK_THROWS(MI::read_frame_timing_section(bad.data(), bad.size(), 3), MSC::Corrupted_stream_error, "bytes after");
 }
 
 MSC_TEST_CASE("principal_axes: the matrix is the quaternion's rotation, both ways inverse; the section refuses what is not one")

@@ -54,6 +54,7 @@ CGAL_MSC_NAMED_PARAMETER_TAG(principal_axes)
 CGAL_MSC_NAMED_PARAMETER_TAG(target_kg_error)
 CGAL_MSC_NAMED_PARAMETER_TAG(max_vertex_error)
 CGAL_MSC_NAMED_PARAMETER_TAG(relative_max_vertex_error)
+CGAL_MSC_NAMED_PARAMETER_TAG(frame_timing)
 #undef CGAL_MSC_NAMED_PARAMETER_TAG
 
 // Our parameters, one a line: the member and free functions of each (its tag is NAME##_t above).
@@ -82,7 +83,8 @@ CGAL_MSC_NAMED_PARAMETER_TAG(relative_max_vertex_error)
   X(principal_axes)                          \
   X(target_kg_error)                         \
   X(max_vertex_error)                        \
-  X(relative_max_vertex_error)
+  X(relative_max_vertex_error)              \
+  X(frame_timing)
 
 // The CGAL parameters the package reads, one a line (function name, CGAL tag type), so that
 // our chains continue after them.
@@ -235,6 +237,10 @@ template <typename K> unspecified_type quantization_rounding(const K& k);
 /// and a 64-bit hash of the connectivity, and the decoder must be given the mesh
 /// (`Mesh_sequence_decoder::set_reference_connectivity()`).
 template <typename K> unspecified_type omit_connectivity(const K& k);
+/// The timing of the frames the encoder keeps in the stream (a `Frame_timing`; default
+/// `Frame_timing()`, which the stream does not hold): the PC2 start frame and sample rate, or
+/// the MDD frame times, of the input; `Mesh_sequence_decoder::frame_timing()` gives it back.
+template <typename K> unspecified_type frame_timing(const K& k);
 /// The CGAL parameter `vertex_point_map`, starting a chain of ours.
 template <typename K> unspecified_type vertex_point_map(const K& k);
 /// The CGAL parameter `vertex_index_map`, starting a chain of ours.

@@ -7,6 +7,7 @@
 #ifndef CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_ENCODER_SETTINGS_H
 #define CGAL_MESH_SEQUENCE_COMPRESSION_INTERNAL_ENCODER_ENCODER_SETTINGS_H
 
+#include <CGAL/Mesh_sequence_compression/Frame_timing.h>
 #include <CGAL/Mesh_sequence_compression/encoding_target.h>
 
 #include <functional>
@@ -39,6 +40,7 @@ struct Encoder_settings
   // the rate control's first residual steps, when a pass before found them (0: none; the
   // Lagrangian allocation gives them)
   double initial_steps[3] = {0, 0, 0};
+  Frame_timing timing; // of the frames; a frame_timing section unless the default
   std::function<void(const char*, double)> progress;
 
   void report(const char* stage, double fraction) const

@@ -19,6 +19,7 @@
 #include <CGAL/Mesh_sequence_compression/internal/encoder/principal_axes_fitting.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/quality_targets.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/side_information.h>
+#include <CGAL/Mesh_sequence_compression/internal/stream_format/frame_timing.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/stream_header.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/principal_axes.h>
 #include <CGAL/Mesh_sequence_compression/internal/stream_format/quality_target.h>
@@ -62,7 +63,10 @@ inline Stream_header make_stream_header(const Mesh_sequence& seq, std::size_t K,
   if(uses_principal_axes(settings)) ids.push_back(principal_axes_section);
   const bool quality = settings.target != Encoding_target_kind::rate;
   if(quality) ids.push_back(quality_target_section);
-  header.format_version = quality ? 5 : uses_principal_axes(settings) ? 4 : uses_trajectory_basis(settings) ? 3 : 2;
+  const bool timing = !settings.timing.is_default();
+  if(timing) ids.push_back(frame_timing_section);
+  header.format_version =
+    timing ? 6 : quality ? 5 : uses_principal_axes(settings) ? 4 : uses_trajectory_basis(settings) ? 3 : 2;
   if(quality) header.target_bpvf = 0; // no rate was asked for
   for(std::uint8_t id : ids) {
     Section_entry e;
@@ -133,6 +137,7 @@ inline Encoded_sequence encode_sequence_at_precision(const Mesh_sequence& seq, c
     Side_information side(seq.number_of_vertices(), seq.triangles());
     encode_side_information(seq, cluster, K, settings, clock, side);
     if(axes != nullptr) side.principal_axes = write_principal_axes_section(*axes);
+    if(!settings.timing.is_default()) side.frame_timing = write_frame_timing_section(settings.timing);
     Encoding_target achieved{target, target == Encoding_target_kind::kg_error ? settings.target_kg_error
                                      : target == Encoding_target_kind::max_vertex_error ? settings.max_vertex_error
                                                                                         : settings.target_bpvf, 0};

@@ -37,13 +37,14 @@ struct Side_information
   Section_payload reference, keys, transforms, weights;
   Section_payload principal_axes; // empty when the stream is coded in the input's axes
   Section_payload quality_target; // empty when the stream was encoded for a rate
+  Section_payload frame_timing;   // empty for the default timing
 
   Side_information(std::size_t V, const std::vector<Mesh_sequence::Triangle>& triangles) : adjacency(V, triangles) {}
 };
 
 /// The sections of a stream, in the order of the header made by make_stream_header(): the side
-/// information, `residuals`, `basis` (none: nullptr), the principal axes and the quality
-/// target if there are any.
+/// information, `residuals`, `basis` (none: nullptr), the principal axes, the quality target
+/// and the frame timing if there are any.
 inline std::vector<const Section_payload*> stream_payloads(const Side_information& side, const Section_payload& residuals,
                                                            const Section_payload* basis)
 {
@@ -51,6 +52,7 @@ inline std::vector<const Section_payload*> stream_payloads(const Side_informatio
   if(basis != nullptr) p.push_back(basis);
   if(!side.principal_axes.bytes.empty()) p.push_back(&side.principal_axes);
   if(!side.quality_target.bytes.empty()) p.push_back(&side.quality_target);
+  if(!side.frame_timing.bytes.empty()) p.push_back(&side.frame_timing);
   return p;
 }
 

@@ -28,9 +28,10 @@ namespace internal {
 
 constexpr std::uint8_t stream_magic[4] = {'M', 'S', 'Q', 'C'};
 // Version 3 added the optional residual_basis section, version 4 the optional principal_axes
-// section, version 5 the optional quality_target section; a stream is written with the oldest version that has its sections, so the paper's
+// section, version 5 the optional quality_target section, version 6 the optional frame_timing
+// section; a stream is written with the oldest version that has its sections, so the paper's
 // scheme writes the version 2 streams it always wrote.
-constexpr std::uint16_t stream_format_version = 5;
+constexpr std::uint16_t stream_format_version = 6;
 constexpr std::uint16_t oldest_stream_format_version = 2;
 
 // Limits a header must respect (far above any real animation, low enough that nothing
@@ -50,7 +51,8 @@ enum Section_id : std::uint8_t {
   residuals_section = 5,      ///< quantized prediction errors, chunked by groups of frames
   residual_basis_section = 6, ///< trajectory basis of the prediction errors (version 3, optional)
   principal_axes_section = 7, ///< the rotation into the axes the positions are coded in (version 4, optional)
-  quality_target_section = 8  ///< the quality target encoded for and what it achieves (version 5, optional)
+  quality_target_section = 8, ///< the quality target encoded for and what it achieves (version 5, optional)
+  frame_timing_section = 9    ///< the timing of the frames, when not the default (version 6, optional)
 };
 
 inline const char* section_name(std::uint8_t id)
@@ -64,6 +66,7 @@ inline const char* section_name(std::uint8_t id)
   case residual_basis_section: return "residual_basis";
   case principal_axes_section: return "principal_axes";
   case quality_target_section: return "quality_target";
+  case frame_timing_section: return "frame_timing";
   default: return "unknown";
   }
 }
@@ -276,6 +279,7 @@ inline Stream_header read_stream_header(const std::uint8_t* data, std::size_t si
     if(s.id == principal_axes_section && (version < 4 || (h.flags & lossless_stream_flag) != 0))
       b.fail("principal axes in a stream of version 3 or less, or lossless");
     if(s.id == quality_target_section && version < 5) b.fail("a quality target in a stream of version 4 or less");
+    if(s.id == frame_timing_section && version < 6) b.fail("a frame timing in a stream of version 5 or less");
     if(s.length > stream_size || offset + s.length > stream_size)
       throw Corrupted_stream_error(who + ": truncated stream (section " + section_name(s.id) + " ends at byte "
                                    + std::to_string(offset + s.length) + ", the stream has " + std::to_string(stream_size)
@@ -291,7 +295,7 @@ inline Stream_header read_stream_header(const std::uint8_t* data, std::size_t si
     if(h.find(id) == nullptr)
       throw Corrupted_stream_error(who + ": section " + section_name(id) + " is missing");
   for(std::uint8_t id : {reference_mesh_section, key_vector_section, weights_section, principal_axes_section,
-                         quality_target_section})
+                         quality_target_section, frame_timing_section})
     if(h.find(id) != nullptr && h.find(id)->checked != h.find(id)->length)
       throw Corrupted_stream_error(who + ": section " + section_name(id) + " is not covered by its CRC");
   return h;
