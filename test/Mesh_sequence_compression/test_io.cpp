@@ -6,6 +6,7 @@
 // files, OBJ output and atomic file replacement. Test files are made here, byte by byte
 // where the format matters, so that the readers are checked against an independent encoder.
 
+#include <CGAL/Mesh_sequence_compression/Frame_timing.h>
 #include <CGAL/Mesh_sequence_compression/IO/MDD.h>
 #include <CGAL/Mesh_sequence_compression/IO/PC2.h>
 #include <CGAL/Mesh_sequence_compression/IO/mesh_sequence_io.h>
@@ -557,6 +558,78 @@ MSC_TEST_CASE("mdd/round_trip_bit_exact")
     MSC_CHECK(mixed.position(s, 4)[1] == double(simple_value(int(s), 4, 1)));
   MSC_CHECK_THROWS(MSC::IO::read_mesh_sequence((dir / "tetra.obj").string(), {(dir / "r.mdd").string()}),
                    Invalid_input_error, "r.mdd: the MDD file has 29 points per frame but the mesh has 5 vertices");
+}
+
+MSC_TEST_CASE("caches from a stream (standard input): the file readers' results and checks, named as asked")
+{
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  const std::string pc2 = pc2_bytes(4, 3, simple_value, 7.5f), mdd = mdd_bytes(3, 4, simple_value);
+  write_bytes(dir / "a.pc2", pc2);
+  write_bytes(dir / "a.mdd", mdd);
+  Mesh_sequence from_file(4, {}), from_stream(4, {});
+  const MSC::IO::PC2_header hf = MSC::IO::read_PC2((dir / "a.pc2").string(), from_file);
+  std::istringstream is(pc2);
+  const MSC::IO::PC2_header hs = MSC::IO::read_PC2(is, from_stream);
+  MSC_CHECK(hs.start_frame == 7.5f && hs.start_frame == hf.start_frame && hs.number_of_samples == 3);
+  MSC_CHECK(from_stream.coordinates() == from_file.coordinates());
+  Mesh_sequence mdd_file(4, {}), mdd_stream(4, {});
+  const MSC::IO::MDD_header mf = MSC::IO::read_MDD((dir / "a.mdd").string(), mdd_file);
+  std::istringstream im(mdd);
+  const MSC::IO::MDD_header ms = MSC::IO::read_MDD(im, mdd_stream, "pipe");
+  MSC_CHECK(ms.frame_times == mf.frame_times && mdd_stream.coordinates() == mdd_file.coordinates());
+  // the checks of the files, the stream named in the messages; the sequence left unchanged
+  std::istringstream truncated(pc2.substr(0, pc2.size() - 1));
+  MSC_CHECK_THROWS(MSC::IO::read_PC2(truncated, from_stream), IO_error, "standard input: truncated PC2 file");
+  std::istringstream wrong(mdd);
+  Mesh_sequence five(5, {});
+  MSC_CHECK_THROWS(MSC::IO::read_MDD(wrong, five, "pipe"), Invalid_input_error, "pipe: the MDD file has 4 points");
+  MSC_CHECK(five.number_of_frames() == 0 && from_stream.number_of_frames() == 3);
+  std::istringstream empty("");
+  MSC_CHECK_THROWS(MSC::IO::read_MDD(empty, five), IO_error, "standard input: too short for an MDD header");
+}
+
+MSC_TEST_CASE("frame timing: the default, sub-ranges, and the conversions between PC2 and MDD timings")
+{
+  using MSC::Frame_timing;
+  MSC_CHECK(Frame_timing().is_default() && Frame_timing(0.f, 1.f).is_default() && !Frame_timing(1.f, 1.f).is_default());
+  MSC_CHECK(Frame_timing(std::vector<float>{0.f, float(1 / 30.0), float(2 / 30.0)}).is_default());
+  MSC_CHECK(!Frame_timing(std::vector<float>{0.f, float(1 / 24.0)}).is_default());
+  MSC_CHECK_THROWS(Frame_timing(std::numeric_limits<float>::infinity(), 1.f), Invalid_input_error, "finite");
+  MSC_CHECK_THROWS(Frame_timing(std::vector<float>{0.f, std::numeric_limits<float>::quiet_NaN()}), Invalid_input_error, "frame 1");
+  MSC_CHECK_THROWS(Frame_timing(std::vector<float>()), Invalid_input_error, "no frame time");
+  // frames [first, last): the start moved by `first` samples, or those times
+  const Frame_timing pc2(101.f, 0.5f);
+  MSC_CHECK(pc2.frames(4, 9) == Frame_timing(103.f, 0.5f));
+  MSC_CHECK(Frame_timing(std::vector<float>{1.f, 2.f, 4.f}).frames(1, 3) == Frame_timing(std::vector<float>{2.f, 4.f}));
+  MSC_CHECK_THROWS(Frame_timing(std::vector<float>{1.f, 2.f}).frames(1, 3), Invalid_input_error, "not within the 2 frame times");
+  // PC2 -> MDD: (start + k rate) / fps, as write_MDD()'s default for the default timing
+  const std::vector<float> t = pc2.times_in_seconds(4, 25.0);
+  MSC_CHECK(t.size() == 4 && t[0] == float(101.0 / 25.0) && t[3] == float(102.5 / 25.0));
+  std::vector<float> thirtieths(50), uneven(50);
+  for(std::size_t k = 0; k < 50; ++k) thirtieths[k] = float(double(k) / 30.0);
+  MSC_CHECK(Frame_timing().times_in_seconds(50, 30.0) == thirtieths);
+  MSC_CHECK_THROWS(Frame_timing(thirtieths).times_in_seconds(49, 30.0), Invalid_input_error, "50 frame times for 49");
+  MSC_CHECK_THROWS(pc2.times_in_seconds(4, 0.0), Invalid_input_error, "frame rate");
+  // MDD -> PC2: exactly the timing that made the times, at the frame rate that made them
+  for(double fps : {24.0, 25.0, 29.97, 30.0, 60.0})
+    for(const Frame_timing& p : {Frame_timing(), Frame_timing(101.f, 0.5f), Frame_timing(-3.f, 2.f), Frame_timing(0.f, 1.25f)}) {
+      const Frame_timing times(p.times_in_seconds(1000, fps));
+      MSC_CHECK(times.start_frame_and_sample_rate(fps) == std::make_pair(p.start_frame(), p.sample_rate()));
+      MSC_CHECK(Frame_timing(times.start_frame_and_sample_rate(fps).first, times.start_frame_and_sample_rate(fps).second)
+                  .times_in_seconds(1000, fps) == times.frame_times());
+    }
+  MSC_CHECK(Frame_timing(thirtieths).start_frame_and_sample_rate(24.0) == std::make_pair(0.f, 0.8f));
+  MSC_CHECK(Frame_timing(std::vector<float>{2.f}).start_frame_and_sample_rate(30.0) == std::make_pair(60.f, 1.f)); // one frame
+  // times accumulated in float (drifting by rounding) are evenly spaced within a hundredth of a frame
+  float clock = 0.f;
+  for(std::size_t k = 0; k < 50; ++k, clock += 1.f / 30.f) uneven[k] = clock;
+  const std::pair<float, float> fit = Frame_timing(uneven).start_frame_and_sample_rate(30.0);
+  MSC_CHECK(fit.first == 0.f && std::abs(fit.second - 1.f) < 1e-5f);
+  // a frame off by a tenth of a frame is refused: a PC2 cannot hold it
+  uneven = thirtieths;
+  uneven[17] += float(0.1 / 30.0);
+  MSC_CHECK_THROWS(Frame_timing(uneven).start_frame_and_sample_rate(30.0), Invalid_input_error,
+                   "not evenly spaced (frame 17");
 }
 
 MSC_TEST_CASE("mdd/bad_input_each_has_its_error")

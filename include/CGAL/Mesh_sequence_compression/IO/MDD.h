@@ -22,6 +22,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <istream>
+#include <sstream>
 #include <limits>
 #include <string>
 #include <system_error>
@@ -48,23 +50,12 @@ namespace internal {
 
 constexpr std::size_t MDD_counts_size = 8;
 
-// Opens `filename`, reads its counts, checks them against the file length, then reads the
-// frame times. The counts must describe exactly the bytes of the file before anything that
-// depends on them is allocated, so absurd counts fail here, whatever their product.
-inline MDD_header open_MDD(const std::string& filename, std::ifstream& is)
+// Reads the counts of an MDD cache of `file_size` bytes from `is` (at its start), checks them
+// against that size, then reads the frame times. The counts must describe exactly the bytes of
+// the cache before anything that depends on them is allocated, so absurd counts fail here,
+// whatever their product.
+inline MDD_header read_MDD_header_from(const std::string& filename, std::istream& is, std::uintmax_t file_size)
 {
-  std::error_code ec;
-  const std::filesystem::path path(filename);
-  if(!std::filesystem::exists(path, ec))
-    throw IO_error(filename + ": no such file");
-  if(std::filesystem::is_directory(path, ec))
-    throw IO_error(filename + ": is a folder, not an MDD file");
-  is.open(path, std::ios::binary);
-  if(!is)
-    throw IO_error(filename + ": cannot open the file for reading");
-  const std::uintmax_t file_size = std::filesystem::file_size(path, ec);
-  if(ec)
-    throw IO_error(filename + ": cannot get the file size (" + ec.message() + ")");
   if(file_size < MDD_counts_size)
     throw IO_error(filename + ": too short for an MDD header (" + std::to_string(file_size)
                    + " bytes, the two counts alone take 8)");
@@ -118,14 +109,44 @@ inline MDD_header open_MDD(const std::string& filename, std::ifstream& is)
   return header;
 }
 
+// Opens `filename`, reads and checks its header against the file length.
+inline MDD_header open_MDD(const std::string& filename, std::ifstream& is)
+{
+  const std::uintmax_t file_size = open_cache_file(filename, "an MDD", is);
+  return read_MDD_header_from(filename, is, file_size);
+}
+
 // Reads frames [first, end) of an opened, checked MDD file (positioned after the times).
-inline void read_MDD_frames(const std::string& filename, std::ifstream& is, const MDD_header& header,
+inline void read_MDD_frames(const std::string& filename, std::istream& is, const MDD_header& header,
                             std::size_t first, std::size_t end, std::vector<double>& out)
 {
   const std::size_t V = static_cast<std::size_t>(header.number_of_points);
   if(first > 0 && !is.seekg(std::streamoff(12 * V * first), std::ios::cur))
     throw IO_error(filename + ": cannot seek to frame " + std::to_string(first));
   read_float32_frames(filename, is, V, first, end - first, true, out);
+}
+
+// Checks the header just read from `is` against `seq` and the range, then appends frames
+// [first, end) to `seq` (read_MDD()); `seq` is left unchanged on an exception.
+inline void append_MDD_frames(const std::string& filename, std::istream& is, const MDD_header& header,
+                              std::size_t first, std::size_t end, Mesh_sequence& seq)
+{
+  if(std::size_t(header.number_of_points) != seq.number_of_vertices())
+    throw Invalid_input_error(filename + ": the MDD file has " + std::to_string(header.number_of_points)
+                              + " points per frame but the mesh has " + std::to_string(seq.number_of_vertices())
+                              + " vertices");
+  if(header.number_of_frames == 0)
+    throw Invalid_input_error(filename + ": the MDD file contains zero frames");
+  if(first >= end || end > std::size_t(header.number_of_frames))
+    throw Invalid_input_error(filename + ": frames " + std::to_string(first) + " to " + std::to_string(end)
+                              + " (excluded) are not a non-empty range within the file's "
+                              + std::to_string(header.number_of_frames) + " frames");
+  std::vector<double> xyz;
+  read_MDD_frames(filename, is, header, first, end, xyz);
+  const std::size_t V = seq.number_of_vertices();
+  seq.reserve_frames(seq.number_of_frames() + (end - first));
+  for(std::size_t f = 0; f < end - first; ++f)
+    seq.append_frame(xyz.data() + 3 * V * f);
 }
 
 } // namespace internal
@@ -162,22 +183,7 @@ inline MDD_header read_MDD(const std::string& filename, Mesh_sequence& seq, std:
 {
   std::ifstream is;
   MDD_header header = internal::open_MDD(filename, is);
-  if(std::size_t(header.number_of_points) != seq.number_of_vertices())
-    throw Invalid_input_error(filename + ": the MDD file has " + std::to_string(header.number_of_points)
-                              + " points per frame but the mesh has " + std::to_string(seq.number_of_vertices())
-                              + " vertices");
-  if(header.number_of_frames == 0)
-    throw Invalid_input_error(filename + ": the MDD file contains zero frames");
-  if(first >= end || end > std::size_t(header.number_of_frames))
-    throw Invalid_input_error(filename + ": frames " + std::to_string(first) + " to " + std::to_string(end)
-                              + " (excluded) are not a non-empty range within the file's "
-                              + std::to_string(header.number_of_frames) + " frames");
-  std::vector<double> xyz;
-  internal::read_MDD_frames(filename, is, header, first, end, xyz);
-  const std::size_t V = seq.number_of_vertices();
-  seq.reserve_frames(seq.number_of_frames() + (end - first));
-  for(std::size_t f = 0; f < end - first; ++f)
-    seq.append_frame(xyz.data() + 3 * V * f);
+  internal::append_MDD_frames(filename, is, header, first, end, seq);
   return header;
 }
 
@@ -191,6 +197,22 @@ inline MDD_header read_MDD(const std::string& filename, Mesh_sequence& seq)
 {
   // The header is read twice (it is small); a file without frames fails in the range overload.
   return read_MDD(filename, seq, 0, std::size_t(read_MDD_header(filename).number_of_frames));
+}
+
+/// \ingroup PkgMeshSequenceCompressionRef
+///
+/// reads an MDD point cache from `is`, all of it (to its end: a pipe such as standard input is
+/// fine, the cache is read into memory first), and appends all its frames to `seq`, with the
+/// checks of the file overloads; `name` names the cache in the messages.
+/// \returns the header of the cache, frame times included.
+/// \throws IO_error, Invalid_input_error as the file overloads.
+inline MDD_header read_MDD(std::istream& is, Mesh_sequence& seq, const std::string& name = "standard input")
+{
+  const std::string bytes = internal::read_whole_stream(is, name);
+  std::istringstream in(bytes);
+  MDD_header header = internal::read_MDD_header_from(name, in, bytes.size());
+  internal::append_MDD_frames(name, in, header, 0, std::size_t(header.number_of_frames), seq);
+  return header;
 }
 
 /// \ingroup PkgMeshSequenceCompressionRef

@@ -22,6 +22,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <istream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -66,24 +68,30 @@ inline std::string float_to_string(double x)
   return os.str();
 }
 
-// Opens `filename`, reads and checks its header against the file length. Everything is
-// checked before any allocation that depends on the header: the counts must describe
-// exactly the bytes of the file, so absurd counts fail here, whatever their product.
-inline PC2_header open_PC2(const std::string& filename, std::ifstream& is)
+// Opens `filename` for reading, binary, with the usual errors; returns its size in bytes.
+inline std::uintmax_t open_cache_file(const std::string& filename, const char* format, std::ifstream& is)
 {
   std::error_code ec;
   const std::filesystem::path path(filename);
   if(!std::filesystem::exists(path, ec))
     throw IO_error(filename + ": no such file");
   if(std::filesystem::is_directory(path, ec))
-    throw IO_error(filename + ": is a folder, not a PC2 file");
+    throw IO_error(filename + ": is a folder, not " + format + " file");
   is.open(path, std::ios::binary);
   if(!is)
     throw IO_error(filename + ": cannot open the file for reading");
   const std::uintmax_t file_size = std::filesystem::file_size(path, ec);
   if(ec)
     throw IO_error(filename + ": cannot get the file size (" + ec.message() + ")");
+  return file_size;
+}
 
+// Reads and checks a PC2 header from `is`, at the start of the `file_size` bytes of the cache
+// `filename` (a file, or a stream read into memory). Everything is checked before any
+// allocation that depends on the header: the counts must describe exactly the bytes of the
+// cache, so absurd counts fail here, whatever their product.
+inline PC2_header read_PC2_header_from(const std::string& filename, std::istream& is, std::uintmax_t file_size)
+{
   if(file_size < PC2_header_size)
     throw IO_error(filename + ": too short for a PC2 header (" + std::to_string(file_size)
                    + " bytes, the header alone takes 32)");
@@ -132,11 +140,27 @@ inline PC2_header open_PC2(const std::string& filename, std::ifstream& is)
   return header;
 }
 
+// Opens `filename`, reads and checks its header against the file length.
+inline PC2_header open_PC2(const std::string& filename, std::ifstream& is)
+{
+  const std::uintmax_t file_size = open_cache_file(filename, "a PC2", is);
+  return read_PC2_header_from(filename, is, file_size);
+}
+
+// Reads all of `is` (to its end) into memory: the size of a cache read from a pipe is known
+// only then, and the readers check every count against it before allocating.
+inline std::string read_whole_stream(std::istream& is, const std::string& name)
+{
+  std::string bytes((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+  if(is.bad()) throw IO_error(name + ": read error");
+  return bytes;
+}
+
 // Reads `count` frames of `V` points (float32 x, y, z, little- or big-endian) from `is`, at
 // its position, as doubles (exact conversion), checking that each coordinate is finite;
 // `first` numbers the frames in the messages. The file's length was checked by its opener,
 // so `out` can be sized before reading. Shared by the PC2 and MDD readers.
-inline void read_float32_frames(const std::string& filename, std::ifstream& is, std::size_t V, std::size_t first,
+inline void read_float32_frames(const std::string& filename, std::istream& is, std::size_t V, std::size_t first,
                                 std::size_t count, bool big_endian, std::vector<double>& out)
 {
   std::vector<std::uint8_t> bytes(12 * V);
@@ -160,11 +184,31 @@ inline void read_float32_frames(const std::string& filename, std::ifstream& is, 
 }
 
 // Reads all the samples of an opened, checked PC2 file.
-inline void read_PC2_samples(const std::string& filename, std::ifstream& is, const PC2_header& header,
+inline void read_PC2_samples(const std::string& filename, std::istream& is, const PC2_header& header,
                              std::vector<double>& out)
 {
   read_float32_frames(filename, is, static_cast<std::size_t>(header.number_of_points), 0,
                       static_cast<std::size_t>(header.number_of_samples), false, out);
+}
+
+// Reads a PC2 cache of `size` bytes from `is` and appends its samples to `seq` (read_PC2()).
+inline PC2_header read_PC2_from(const std::string& filename, std::istream& is, std::uintmax_t size, Mesh_sequence& seq)
+{
+  const PC2_header header = read_PC2_header_from(filename, is, size);
+  if(std::size_t(header.number_of_points) != seq.number_of_vertices())
+    throw Invalid_input_error(filename + ": the PC2 file has " + std::to_string(header.number_of_points)
+                              + " points per sample but the mesh has "
+                              + std::to_string(seq.number_of_vertices()) + " vertices");
+  if(header.number_of_samples == 0)
+    throw Invalid_input_error(filename + ": the PC2 file contains zero frames");
+  std::vector<double> xyz;
+  read_PC2_samples(filename, is, header, xyz);
+
+  const std::size_t V = seq.number_of_vertices();
+  seq.reserve_frames(seq.number_of_frames() + std::size_t(header.number_of_samples));
+  for(std::size_t f = 0; f < std::size_t(header.number_of_samples); ++f)
+    seq.append_frame(xyz.data() + 3 * V * f);
+  return header;
 }
 
 } // namespace internal
@@ -203,21 +247,22 @@ inline PC2_header read_PC2_header(const std::string& filename)
 inline PC2_header read_PC2(const std::string& filename, Mesh_sequence& seq)
 {
   std::ifstream is;
-  const PC2_header header = internal::open_PC2(filename, is);
-  if(std::size_t(header.number_of_points) != seq.number_of_vertices())
-    throw Invalid_input_error(filename + ": the PC2 file has " + std::to_string(header.number_of_points)
-                              + " points per sample but the mesh has "
-                              + std::to_string(seq.number_of_vertices()) + " vertices");
-  if(header.number_of_samples == 0)
-    throw Invalid_input_error(filename + ": the PC2 file contains zero frames");
-  std::vector<double> xyz;
-  internal::read_PC2_samples(filename, is, header, xyz);
+  const std::uintmax_t size = internal::open_cache_file(filename, "a PC2", is);
+  return internal::read_PC2_from(filename, is, size, seq);
+}
 
-  const std::size_t V = seq.number_of_vertices();
-  seq.reserve_frames(seq.number_of_frames() + std::size_t(header.number_of_samples));
-  for(std::size_t f = 0; f < std::size_t(header.number_of_samples); ++f)
-    seq.append_frame(xyz.data() + 3 * V * f);
-  return header;
+/// \ingroup PkgMeshSequenceCompressionRef
+///
+/// reads a PC2 point cache from `is`, all of it (to its end: a pipe such as standard input is
+/// fine, the cache is read into memory first), and appends its samples to `seq`, with the
+/// checks of the file overload; `name` names the cache in the messages.
+/// \returns the header of the cache.
+/// \throws IO_error, Invalid_input_error as the file overload.
+inline PC2_header read_PC2(std::istream& is, Mesh_sequence& seq, const std::string& name = "standard input")
+{
+  const std::string bytes = internal::read_whole_stream(is, name);
+  std::istringstream in(bytes);
+  return internal::read_PC2_from(name, in, bytes.size(), seq);
 }
 
 /// \ingroup PkgMeshSequenceCompressionRef
