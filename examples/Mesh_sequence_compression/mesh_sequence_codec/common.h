@@ -2,13 +2,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // What the sub-commands of mesh_sequence_codec share: loading a sequence given as a mesh
-// and PC2 or MDD caches (or mesh files), timing, and JSON or text output.
+// and PC2 or MDD caches (or mesh files, or a cache on standard input) with its frame timing,
+// stopwatches, and JSON or text output.
 
 #ifndef MESH_SEQUENCE_CODEC_COMMON_H
 #define MESH_SEQUENCE_CODEC_COMMON_H
 
 #include "reports.h"
 
+#include <CGAL/Mesh_sequence_compression/Frame_timing.h>
+#include <CGAL/Mesh_sequence_compression/IO/MDD.h>
 #include <CGAL/Mesh_sequence_compression/IO/PC2.h>
 #include <CGAL/Mesh_sequence_compression/IO/mesh_sequence_io.h>
 #include <CGAL/Mesh_sequence_compression/Mesh_sequence.h>
@@ -27,6 +30,7 @@
 #include <functional>
 #include <stdexcept>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -81,17 +85,81 @@ inline bool has_extension(const std::string& file, const std::string& ext)
   return tail == ext;
 }
 
+/// The timing of the frames of the caches `frames` (concatenated in order): the first PC2
+/// file's start frame and sample rate (the later parts continue it), or the MDD files' frame
+/// times, one after the other; the default for mesh files. A list mixing PC2 and MDD, or PC2
+/// parts of different sample rates, keeps the default or the first part's, with a warning.
+inline MSC::Frame_timing cache_timing(const std::vector<std::string>& frames)
+{
+  std::size_t pc2 = 0, mdd = 0;
+  for(const std::string& f : frames) {
+    if(has_extension(f, ".mdd")) ++mdd;
+    else if(has_extension(f, ".pc2")) ++pc2;
+  }
+  if(pc2 + mdd != frames.size()) return MSC::Frame_timing(); // mesh files: no timing
+  if(pc2 > 0 && mdd > 0) {
+    std::cerr << "mesh_sequence_codec: warning: the frames mix PC2 and MDD caches: their timing is not kept" << std::endl;
+    return MSC::Frame_timing();
+  }
+  if(mdd > 0) {
+    std::vector<float> times;
+    for(const std::string& f : frames) {
+      const std::vector<float> t = MSC::IO::read_MDD_header(f).frame_times;
+      times.insert(times.end(), t.begin(), t.end());
+    }
+    return MSC::Frame_timing(std::move(times));
+  }
+  const MSC::IO::PC2_header first = MSC::IO::read_PC2_header(frames.front());
+  for(const std::string& f : frames)
+    if(MSC::IO::read_PC2_header(f).sample_rate != first.sample_rate) {
+      std::cerr << "mesh_sequence_codec: warning: the PC2 parts have different sample rates: the first one's ("
+                << first.sample_rate << ") is kept" << std::endl;
+      break;
+    }
+  return MSC::Frame_timing(first.start_frame, first.sample_rate);
+}
+
+/// Reads a PC2 or MDD cache from standard input into `seq` (its vertex count set), the format
+/// told by the PC2 magic number (MDD has none, and a PC2 magic read as an MDD frame count would
+/// announce 1.3 billion frames); returns its timing.
+inline MSC::Frame_timing read_cache_from_standard_input(MSC::Mesh_sequence& seq)
+{
+  const std::string name = "standard input";
+  const std::string bytes = MSC::IO::internal::read_whole_stream(std::cin, name);
+  std::istringstream in(bytes);
+  if(bytes.size() >= 12 && std::memcmp(bytes.data(), MSC::IO::internal::PC2_magic, 12) == 0) {
+    const MSC::IO::PC2_header h = MSC::IO::read_PC2(in, seq, name + " (PC2)");
+    return MSC::Frame_timing(h.start_frame, h.sample_rate);
+  }
+  return MSC::Frame_timing(MSC::IO::read_MDD(in, seq, name + " (MDD: no PC2 magic number)").frame_times);
+}
+
 /// The sequence of reference mesh `mesh` whose frames are `frames`: PC2 or MDD caches
-/// (concatenated in order, formats may be mixed), or mesh files (OBJ/OFF/PLY, one per frame),
-/// or a folder of mesh files.
-inline MSC::Mesh_sequence load_sequence(const std::string& mesh, const std::vector<std::string>& frames)
+/// (concatenated in order, formats may be mixed), "-" alone (one PC2 or MDD cache read from
+/// standard input), or mesh files (OBJ/OFF/PLY, one per frame), or a folder of mesh files.
+/// `timing`, if given, receives the timing of the caches (cache_timing()).
+inline MSC::Mesh_sequence load_sequence(const std::string& mesh, const std::vector<std::string>& frames,
+                                        MSC::Frame_timing* timing = nullptr)
 {
   if(frames.empty())
     throw Usage_error("no frames given (--frames)");
+  MSC::Frame_timing ignored;
+  MSC::Frame_timing& t = timing != nullptr ? *timing : ignored;
+  t = MSC::Frame_timing();
+  if(std::find(frames.begin(), frames.end(), "-") != frames.end()) {
+    if(frames.size() != 1) throw Usage_error("--frames -: standard input is read alone, as one PC2 or MDD cache");
+    const MSC::Mesh_sequence reference = MSC::IO::read_mesh_sequence(mesh);
+    MSC::Mesh_sequence seq(reference.number_of_vertices(), reference.triangles());
+    t = read_cache_from_standard_input(seq);
+    return seq;
+  }
   bool all_caches = true;
   for(const std::string& f : frames) all_caches = all_caches && (has_extension(f, ".pc2") || has_extension(f, ".mdd"));
-  if(all_caches)
-    return MSC::IO::read_mesh_sequence(mesh, frames);
+  if(all_caches) {
+    MSC::Mesh_sequence seq = MSC::IO::read_mesh_sequence(mesh, frames);
+    if(timing != nullptr) t = cache_timing(frames);
+    return seq;
+  }
   if(frames.size() == 1 && std::filesystem::is_directory(frames.front()))
     return MSC::IO::read_mesh_frames_in_folder(frames.front());
   std::vector<std::string> files;
@@ -119,6 +187,37 @@ struct Json_items
     out[name] = object;
   }
 };
+
+/// A frame timing as JSON: {"default": b, "start_frame": S, "sample_rate": R} (PC2) or
+/// {"default": b, "frame_times": [...]} (MDD), the float32 values exactly.
+inline json timing_json(const MSC::Frame_timing& t)
+{
+  json out;
+  out["default"] = t.is_default();
+  if(t.has_frame_times()) {
+    json times = json::array();
+    for(float x : t.frame_times()) times.push_back(double(x));
+    out["frame_times"] = times;
+  } else {
+    out["start_frame"] = double(t.start_frame());
+    out["sample_rate"] = double(t.sample_rate());
+  }
+  return out;
+}
+
+/// A frame timing in words, for the text summaries.
+inline std::string timing_text(const MSC::Frame_timing& t)
+{
+  std::ostringstream os;
+  os.imbue(std::locale::classic());
+  os.precision(9);
+  if(t.has_frame_times())
+    os << t.frame_times().size() << " frame times (MDD), " << t.frame_times().front() << " to " << t.frame_times().back();
+  else
+    os << "start frame " << t.start_frame() << ", sample rate " << t.sample_rate() << " (PC2)";
+  if(t.is_default()) os << ", the default";
+  return os.str();
+}
 
 /// The text of --version: the tool's and the stream format's versions.
 inline std::string version_text()

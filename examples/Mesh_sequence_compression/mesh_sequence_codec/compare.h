@@ -24,10 +24,13 @@ inline int run_compare(int argc, char** argv)
   std::vector<std::string> frames, against;
   bool as_json = false;
   app.add_option("--mesh", mesh, "reference mesh (OBJ/OFF/PLY)")->required();
-  app.add_option("--frames", frames, "the original frames: PC2 caches or mesh files")->required();
-  app.add_option("--against", against, "the frames to measure: PC2 caches or mesh files")->required();
+  app.add_option("--frames", frames, "the original frames: PC2 or MDD caches, - (one cache on standard input) or mesh files")->required();
+  app.add_option("--against", against, "the frames to measure: PC2 or MDD caches, - (one cache on standard input) or mesh files")->required();
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
+    if(std::find(frames.begin(), frames.end(), "-") != frames.end()
+       && std::find(against.begin(), against.end(), "-") != against.end())
+      throw Usage_error("--frames - and --against -: standard input can be read only once");
     const MSC::Mesh_sequence a = load_sequence(mesh, frames);
     const MSC::Mesh_sequence b = load_sequence(mesh, against);
     const double diagonal = MSC::bounding_box_diagonal(a, 0);

@@ -5,8 +5,9 @@
 //                             [--fps R] [--step] [--gltf-max-frames N] [--json]
 // Writes any sequence (a mesh and PC2 or MDD caches, or mesh files) in the format of the
 // output's extension. Positions are float32 in every output format, so a PC2 or MDD input is
-// carried bit for bit; times are not: PC2 output has start frame 0 and sample rate 1, MDD and
-// glTF output the times k / fps.
+// carried bit for bit, and so is its timing to the same format (PC2 start frame and sample
+// rate, MDD frame times); across formats it is converted at --fps, and frame times that are
+// not evenly spaced are refused for PC2 output. glTF output has the times k / fps.
 
 #ifndef MESH_SEQUENCE_CODEC_CONVERT_H
 #define MESH_SEQUENCE_CODEC_CONVERT_H
@@ -26,7 +27,8 @@ inline int run_convert(int argc, char** argv)
   std::vector<std::string> frames;
   bool as_json = false;
   app.add_option("--mesh", mesh, "reference mesh (OBJ/OFF/PLY): connectivity and vertex order")->required();
-  app.add_option("--frames", frames, "the frames, frame 0 first: PC2 or MDD caches (concatenated) or one mesh file per frame")
+  app.add_option("--frames", frames, "the frames, frame 0 first: PC2 or MDD caches (concatenated), - (one cache on "
+                                     "standard input) or one mesh file per frame")
     ->required();
   app.add_option("-o,--output", output, "the file to write, by its extension: .pc2, .mdd, or .glb/.gltf; - for standard output (PC2, or --format mdd)")->required();
   Sequence_output_options output_options;
@@ -39,7 +41,7 @@ inline int run_convert(int argc, char** argv)
     inputs.push_back(mesh);
     check_not_an_input(output, inputs);
     std::ostream& summary = summary_stream(is_standard_stream(output));
-    const MSC::Mesh_sequence seq = load_sequence(mesh, frames);
+    const MSC::Mesh_sequence seq = load_sequence(mesh, frames, &output_options.timing);
     write_sequence(output, seq, output_options);
     json out;
     out["output"] = output;
@@ -47,6 +49,7 @@ inline int run_convert(int argc, char** argv)
     out["vertices"] = seq.number_of_vertices();
     out["triangles"] = seq.number_of_triangles();
     out["frames"] = seq.number_of_frames();
+    out["frame_timing"] = timing_json(output_options.timing);
     out["seconds"] = clock.seconds();
     if(as_json) summary << out.dump() << std::endl;
     else if(!quiet)

@@ -9,6 +9,8 @@
 // I to J inclusive only (random access: the residuals of the other frames are not decoded). A
 // stream of encode --no-connectivity needs the receiver's mesh, --reference-mesh (OBJ/OFF/PLY,
 // the mesh given to encode --mesh: its connectivity and vertex order are checked by hash).
+// The stream's frame timing (of a PC2 or MDD input) is written back: PC2 to PC2 and MDD to MDD
+// bit for bit, across them converted at --fps (sequence_output.h).
 
 #ifndef MESH_SEQUENCE_CODEC_DECODE_H
 #define MESH_SEQUENCE_CODEC_DECODE_H
@@ -121,6 +123,15 @@ inline int run_decode(int argc, char** argv)
     if(!reference_mesh.empty()) use_reference_mesh(decoder, input, reference_mesh);
     std::size_t end = last == 0 ? decoder.number_of_frames() : last;
     if(!frame_range.empty()) std::tie(first, end) = parse_frame_range(frame_range, decoder.number_of_frames());
+    // a range outside the stream: the decoder's own error (it decodes nothing then)
+    if(!(first < end && end <= decoder.number_of_frames())) decoder.decode_frames(first, end);
+    // the stream's timing of these frames: one that the output cannot hold is refused before decoding
+    try {
+      output_options.timing = decoder.frame_timing().frames(first, end);
+    } catch(const MSC::Corrupted_stream_error& e) {
+      throw MSC::Corrupted_stream_error(input + ": " + e.what());
+    }
+    check_output_timing(output, format, output_options);
     MSC::Mesh_sequence seq;
     try {
       seq = decoder.decode_frames(first, end);
@@ -128,7 +139,6 @@ inline int run_decode(int argc, char** argv)
       throw MSC::Corrupted_stream_error(input + ": " + e.what());
     }
     const double decode_seconds = clock.seconds();
-    output_options.first_frame = float(first);
     write_sequence(output, seq, output_options);
     if(!mesh_out.empty()) {
       MSC::Mesh_sequence reference = first == 0 ? MSC::Mesh_sequence() : decoder.decode_frames(0, 1);
@@ -145,6 +155,7 @@ inline int run_decode(int argc, char** argv)
     out["last_frame"] = end - 1;
     out["lossless"] = decoder.lossless();
     out["connectivity"] = decoder.has_connectivity();
+    out["frame_timing"] = timing_json(output_options.timing);
     out["bytes"] = decoder.size_in_bytes();
     out["bpvf"] = decoder.bpvf();
     out["decode_seconds"] = decode_seconds;

@@ -9,7 +9,9 @@
 // error, or losslessly (float32 coordinates bit for bit);
 // --no-connectivity leaves the connectivity out, for a receiver that has the mesh
 // (decode --reference-mesh). --gltf samples a glTF animation as `import` does (all mesh nodes,
-// merged), for a tool built with tinygltf.
+// merged), for a tool built with tinygltf. The frame timing of the input (PC2 start frame and
+// sample rate, MDD frame times, the glTF sampling times) is kept in the stream unless it is the
+// default.
 
 #ifndef MESH_SEQUENCE_CODEC_ENCODE_H
 #define MESH_SEQUENCE_CODEC_ENCODE_H
@@ -47,7 +49,9 @@ inline int run_encode(int argc, char** argv)
   bool as_json = false, lossless = false, relative = false, paper_scheme = false, no_connectivity = false, input_axes = false;
   CLI::Option* mesh_option = app.add_option("--mesh", mesh, "reference mesh (OBJ/OFF/PLY): connectivity and vertex order");
   CLI::Option* frames_option =
-    app.add_option("--frames", frames, "the frames, frame 0 first: PC2 caches (concatenated) or one mesh file per frame");
+    app.add_option("--frames", frames, "the frames, frame 0 first: PC2 or MDD caches (concatenated; their frame timing "
+                                       "is kept in the stream), - (one PC2 or MDD cache on standard input) or one mesh "
+                                       "file per frame");
   CLI::Option* gltf_option = app.add_option(
     "--gltf", gltf_file, "a glTF 2.0 scene (.glb/.gltf) instead of --mesh and --frames: its animation, baked");
   gltf_option->excludes(mesh_option)->excludes(frames_option);
@@ -100,16 +104,19 @@ inline int run_encode(int argc, char** argv)
     Progress_line progress("encoding", quiet);
     Mesh sm;
     MSC::Mesh_sequence seq;
+    MSC::Frame_timing timing;
     if(gltf_option->count() > 0) {
 #ifdef MSC_HAVE_TINYGLTF
-      seq = import_gltf(gltf_file, gltf, progress.callback()).sequence;
+      MSC::IO::glTF_import_result imported = import_gltf(gltf_file, gltf, progress.callback());
+      timing = gltf_timing(imported);
+      seq = std::move(imported.sequence);
       mesh_of_sequence(seq, gltf_file, gltf.weld, sm);
 #else
       no_gltf_support();
 #endif
     } else {
       MSC::IO::read_reference_mesh(mesh, sm);
-      seq = load_sequence(mesh, frames);
+      seq = load_sequence(mesh, frames, &timing);
     }
     const double load_seconds = clock.seconds();
     // without --clusters the encoder chooses the number of clusters (1, 30, 60, ...),
@@ -130,6 +137,7 @@ inline int run_encode(int argc, char** argv)
       ? make_encoder(np.reference_quantization_bits(reference_bits))
       : make_encoder(np);
     encoder.set_target_bpvf(rate);
+    encoder.set_frame_timing(timing);
     if(kg_option->count() > 0) encoder.set_target_kg_error(kg);
     if(max_error_option->count() > 0) {
       if(relative) encoder.set_relative_max_vertex_error(max_error);
@@ -146,6 +154,7 @@ inline int run_encode(int argc, char** argv)
     json out;
     out["output"] = output;
     report_encoding(s, lossless, !no_connectivity, Json_items{out});
+    out["frame_timing"] = timing_json(timing);
     out["load_seconds"] = load_seconds;
     out["seconds"] = s.total_seconds;
     if(s.rate_below_target && !quiet)

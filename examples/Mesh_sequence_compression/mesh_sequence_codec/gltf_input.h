@@ -16,6 +16,7 @@
 
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
@@ -87,6 +88,16 @@ inline MSC::IO::glTF_import_result import_gltf(const std::string& file, const Gl
   MSC::IO::glTF_import_options o = import_options(a);
   o.progress = std::move(progress);
   return MSC::IO::read_glTF_animation(file, o);
+}
+
+/// The timing of an imported animation: frame k at its sampling time, in seconds
+/// (start_time + min(k / fps, duration)); the default for an animation from time 0 at 30 fps.
+inline MSC::Frame_timing gltf_timing(const MSC::IO::glTF_import_result& r)
+{
+  std::vector<float> times(r.sequence.number_of_frames());
+  for(std::size_t k = 0; k < times.size(); ++k)
+    times[k] = static_cast<float>(r.start_time + (std::min)(double(k) / r.frames_per_second, r.duration));
+  return times.empty() ? MSC::Frame_timing() : MSC::Frame_timing(std::move(times));
 }
 
 /// Lists the contents of `file` as JSON.

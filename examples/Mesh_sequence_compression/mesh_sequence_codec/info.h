@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // mesh_sequence_codec info IN [--json]
-// The header of a compressed stream: counts, parameters, sections and their sizes.
+// The header of a compressed stream: counts, parameters, frame timing, sections and their sizes.
 
 #ifndef MESH_SEQUENCE_CODEC_INFO_H
 #define MESH_SEQUENCE_CODEC_INFO_H
@@ -27,6 +27,8 @@ inline int run_info(int argc, char** argv)
     json out;
     out["input"] = input;
     report_stream_header(d, Json_items{out});
+    const MSC::Frame_timing timing = d.frame_timing();
+    out["frame_timing"] = timing_json(timing);
     const MSC::Encoding_target target = d.encoding_target();
     if(as_json) {
       std::cout << out.dump() << std::endl;
@@ -51,6 +53,7 @@ inline int run_info(int argc, char** argv)
       else
         std::cout << "  connectivity: not in the stream (hash " << hex_hash(d.connectivity_hash())
                   << "): decode needs --reference-mesh\n";
+      std::cout << "  frame timing: " << timing_text(timing) << "\n";
       std::cout << "  sections:\n";
       for(const auto& s : d.sections()) std::cout << "    " << s.name << "\t" << s.bytes << " bytes\n";
       std::cout << std::flush;

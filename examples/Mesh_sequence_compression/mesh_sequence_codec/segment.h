@@ -80,7 +80,8 @@ inline int run_segment(int argc, char** argv)
   unsigned threads = MSC::internal::default_number_of_threads();
   bool as_json = false, no_refine = false;
   app.add_option("--mesh", mesh, "reference mesh (OBJ/OFF/PLY)")->required();
-  app.add_option("--frames", frames, "PC2 caches in frame order, or one mesh file per frame: enables the "
+  app.add_option("--frames", frames, "PC2 or MDD caches in frame order, - (one cache on standard input), or one mesh file per "
+                                     "frame: enables the "
                                      "motion-aware refinement and the errors E(Pi)");
   app.add_option("--clusters,-k", clusters, "number of clusters K (at least the number of components)")
     ->check(CLI::Range(1u, std::numeric_limits<unsigned>::max()));

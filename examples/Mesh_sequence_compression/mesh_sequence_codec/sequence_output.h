@@ -3,7 +3,7 @@
 //
 // What decode and convert share: writing a sequence in the format of the output's extension,
 // .pc2, .mdd, or .glb / .gltf (a morph-target animation; only when the tool was built with
-// TinyGLTF), and refusing to write over an input.
+// TinyGLTF) with its frame timing, and refusing to write over an input.
 
 #ifndef MESH_SEQUENCE_CODEC_SEQUENCE_OUTPUT_H
 #define MESH_SEQUENCE_CODEC_SEQUENCE_OUTPUT_H
@@ -23,6 +23,7 @@
 #include <iostream>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 namespace mesh_sequence_codec {
@@ -32,13 +33,18 @@ struct Sequence_output_options
   double fps = 30;
   bool step = false;
   std::size_t gltf_max_frames = 1024;
-  float first_frame = 0; // the PC2 start frame, and the MDD / glTF time offset (first_frame / fps)
+  // the timing of the frames written (of the input, or kept in the stream): PC2 output writes
+  // its start frame and sample rate, MDD output its times (Frame_timing's conversions at fps)
+  MSC::Frame_timing timing;
   std::string stdout_format; // the format of -o - (--format), pc2 by default
 };
 
 inline void add_sequence_output_options(CLI::App& app, Sequence_output_options& o)
 {
-  app.add_option("--fps", o.fps, "frames per second of the times of .mdd and .glb/.gltf output (default 30)")
+  app.add_option("--fps", o.fps,
+                 "frames per second between frame numbers and times (default 30): the times of .mdd output of a PC2 "
+                 "timing, (start + k x rate) / R, the start frame and sample rate of .pc2 output of MDD times, "
+                 "the times k / R of .glb/.gltf output")
     ->check(CLI::PositiveNumber);
   app.add_flag("--step", o.step, ".glb/.gltf: STEP interpolation, each frame held until the next (default LINEAR)");
   app.add_option("--gltf-max-frames", o.gltf_max_frames,
@@ -120,7 +126,20 @@ inline void check_not_an_input(const std::string& output, const std::vector<std:
   }
 }
 
-/// Writes `seq` to `output` in the format of its extension (output_format()).
+/// Refuses, before any work, a timing that the output format cannot hold: frame times that are
+/// not evenly spaced, for PC2 output (Frame_timing::start_frame_and_sample_rate()).
+inline void check_output_timing(const std::string& output, const std::string& format, const Sequence_output_options& o)
+{
+  if(format != "pc2") return;
+  try {
+    o.timing.start_frame_and_sample_rate(o.fps);
+  } catch(const MSC::Invalid_input_error& e) {
+    throw MSC::Invalid_input_error(output + ": " + e.what() + "; write .mdd to keep them");
+  }
+}
+
+/// Writes `seq` to `output` in the format of its extension (output_format()), with the timing
+/// of `o` (glTF output: frame k at k / fps).
 /// "-" writes to standard output (in the format of --format), through /dev/stdout, which the
 /// writers write in place.
 inline void write_sequence(const std::string& output_argument, const MSC::Mesh_sequence& seq, const Sequence_output_options& o)
@@ -129,11 +148,11 @@ inline void write_sequence(const std::string& output_argument, const MSC::Mesh_s
   const std::string output = is_standard_stream(output_argument) ? std::string("/dev/stdout") : output_argument;
   if(is_standard_stream(output_argument)) std::cout.flush();
   if(format == "pc2") {
-    MSC::IO::write_PC2(output, seq, o.first_frame);
+    check_output_timing(output_argument, format, o);
+    const std::pair<float, float> start_and_rate = o.timing.start_frame_and_sample_rate(o.fps);
+    MSC::IO::write_PC2(output, seq, start_and_rate.first, start_and_rate.second);
   } else if(format == "mdd") {
-    std::vector<float> times(seq.number_of_frames());
-    for(std::size_t k = 0; k < times.size(); ++k) times[k] = float((double(o.first_frame) + double(k)) / o.fps);
-    MSC::IO::write_MDD(output, seq, times);
+    MSC::IO::write_MDD(output, seq, o.timing.times_in_seconds(seq.number_of_frames(), o.fps));
   } else {
 #ifdef MSC_HAVE_TINYGLTF
     MSC::IO::glTF_animation_options g;

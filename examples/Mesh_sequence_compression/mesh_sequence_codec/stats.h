@@ -43,7 +43,7 @@ inline int run_stats(int argc, char** argv)
   std::vector<std::string> frames;
   bool as_json = false;
   app.add_option("--mesh", mesh, "reference mesh (OBJ/OFF/PLY): connectivity and vertex order")->required();
-  app.add_option("--frames", frames, "PC2 caches in frame order, or one mesh file per frame")->required();
+  app.add_option("--frames", frames, "PC2 or MDD caches in frame order, - (one cache on standard input), or one mesh file per frame")->required();
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
     const Stopwatch clock;

@@ -62,6 +62,12 @@ inline int run_verify(int argc, char** argv)
       throw MSC::Corrupted_stream_error(input + ": " + e.what());
     }
     CGAL::Mesh_sequence_decoder decoder(std::move(bytes));
+    try {
+      decoder.encoding_target(); // the small sections' payloads, beyond their CRCs
+      decoder.frame_timing();
+    } catch(const MSC::Corrupted_stream_error& e) {
+      throw MSC::Corrupted_stream_error(input + ": " + e.what());
+    }
     if(!reference_mesh.empty()) use_reference_mesh(decoder, input, reference_mesh);
     const bool decodable = decoder.knows_connectivity();
     if(decodable) {

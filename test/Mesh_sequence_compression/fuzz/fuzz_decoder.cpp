@@ -51,6 +51,8 @@ void decode_all(const std::vector<std::uint8_t>& bytes)
     if(V == 0 || F < 2) finding("the header was accepted with V = 0 or F < 2");
     (void)decoder.bpvf();
     (void)decoder.sections();
+    (void)decoder.encoding_target(); // the small sections' payloads
+    (void)decoder.frame_timing();
 
     Surface_mesh sm;
     decoder.decode_reference_mesh(sm);

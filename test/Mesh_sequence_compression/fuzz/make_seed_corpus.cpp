@@ -43,6 +43,7 @@ struct Seed
   unsigned clusters;   // 0: the package's own segmentation with 5 clusters
   unsigned reference_bits;
   unsigned side_bits;
+  int timing = 0; // 1: a PC2 timing, 2: MDD frame times (the frame_timing section)
 };
 
 Surface_mesh mesh_of(const MSC::Mesh_sequence& seq)
@@ -74,9 +75,13 @@ std::string encode(const MSC::Mesh_sequence& seq, const Seed& s, double bpvf)
   std::ostringstream os;
   namespace P = MSC::parameters;
   // Our named parameters chain through their two-argument form.
+  std::vector<float> times(seq.number_of_frames());
+  for(std::size_t k = 0; k < times.size(); ++k) times[k] = 0.04f * float(k * k);
+  const MSC::Frame_timing timing = s.timing == 1 ? MSC::Frame_timing(101.f, 0.5f)
+                                   : s.timing == 2 ? MSC::Frame_timing(times) : MSC::Frame_timing();
   auto with_rate = [&](const auto& np) {
-    return P::target_bpvf(bpvf, P::reference_quantization_bits(s.reference_bits,
-                                                                  P::side_information_quantization_bits(s.side_bits, np)));
+    return P::frame_timing(timing, P::target_bpvf(bpvf, P::reference_quantization_bits(
+                                                          s.reference_bits, P::side_information_quantization_bits(s.side_bits, np))));
   };
   if(s.clusters == 0) {
     CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(sm, with_rate(P::number_of_clusters(5u)));
@@ -108,6 +113,8 @@ int main(int argc, char** argv)
     {2, 8, 3.0, 6, 8, 8},
     {2, 6, 12.0, 12, 14, 14},
     {2, 3, 6.0, 0, 12, 12},  // the package's own segmentation
+    {1, 4, 8.0, 2, 12, 12, 1}, // a PC2 timing (format version 6)
+    {1, 5, 8.0, 2, 12, 12, 2}, // MDD frame times
   };
   std::size_t total = 0;
   int index = 0;
