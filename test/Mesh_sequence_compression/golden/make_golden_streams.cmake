@@ -27,10 +27,15 @@ run("${SAMPLE}" "${sample}" --level ${msc_golden_sample_level} --frames ${msc_go
 # the receiver's mesh of the no_connectivity stream, committed so that decoding the golden
 # streams never depends on the sample generator
 configure_file("${sample}/creature.obj" "${OUT_DIR}/reference.obj" COPYONLY)
+msc_golden_make_inputs("${TOOL}" "${sample}")
 set(digests "")
 foreach(name ${msc_golden_names})
   set(stream "${OUT_DIR}/${name}.msc")
-  run("${TOOL}" encode --mesh "${sample}/creature.obj" --frames "${sample}/creature.pc2" -o "${stream}"
+  set(input creature.pc2)
+  if(DEFINED msc_golden_input_${name})
+    set(input ${msc_golden_input_${name}})
+  endif()
+  run("${TOOL}" encode --mesh "${sample}/creature.obj" --frames "${sample}/${input}" -o "${stream}"
       ${msc_golden_args_${name}} --quiet)
   set(decode_args)
   if(name MATCHES "^no_connectivity")
