@@ -180,7 +180,12 @@ std::vector<std::uint8_t> bytes_from(const py::buffer& data)
   X(max_error, std::optional<double>, std::nullopt,                                                                \
     "a guaranteed bound on the distance of every decoded vertex of every frame to the input, in mesh units, "      \
     "instead of bpvf (the encoder checks what the decoder computes)")                                              \
-  X(relative, bool, false, "max_error is a fraction of the bounding-box diagonal of frame 0")
+  X(relative, bool, false, "max_error is a fraction of the bounding-box diagonal of frame 0")                     \
+  X(start_frame, std::optional<float>, std::nullopt,                                                               \
+    "the PC2 start frame of the frames, kept in the stream (info()['frame_timing']); None: 0")                     \
+  X(sample_rate, std::optional<float>, std::nullopt, "the PC2 sample rate of the frames, kept likewise; None: 1")  \
+  X(frame_times, std::optional<std::vector<float> >, std::nullopt,                                                 \
+    "the MDD time of each frame, kept likewise (exclusive with start_frame and sample_rate)")
 
 struct Encode_options
 {
@@ -262,6 +267,9 @@ Encoded encode_sequence(const MSC::Mesh_sequence& seq, const Encode_options& o)
       if(o.relative) encoder.set_relative_max_vertex_error(*o.max_error);
       else encoder.set_max_vertex_error(*o.max_error);
     }
+    if(o.frame_times) encoder.set_frame_timing(MSC::Frame_timing(*o.frame_times));
+    else if(o.start_frame || o.sample_rate)
+      encoder.set_frame_timing(MSC::Frame_timing(o.start_frame.value_or(0.f), o.sample_rate.value_or(1.f)));
     std::ostringstream os;
     Encoded out;
     out.statistics = encoder.encode(seq, os);
@@ -373,6 +381,16 @@ py::dict info(const py::buffer& data)
   const CGAL::Mesh_sequence_decoder d = open_stream(data);
   py::dict out;
   mesh_sequence_codec::report_stream_header(d, Dict_items{out});
+  const MSC::Frame_timing t = d.frame_timing();
+  py::dict timing;
+  timing["default"] = t.is_default();
+  if(t.has_frame_times()) {
+    timing["frame_times"] = t.frame_times();
+  } else {
+    timing["start_frame"] = t.start_frame();
+    timing["sample_rate"] = t.sample_rate();
+  }
+  out["frame_timing"] = timing;
   return out;
 }
 
@@ -496,6 +514,8 @@ PYBIND11_MODULE(mesh_sequence_compression, m)
       if(o.threads && *o.threads == 0) throw py::value_error("encode: threads must be at least 1 (or None)");
       if(o.kg && o.max_error) throw py::value_error("encode: kg and max_error are exclusive: give one");
       if(o.relative && !o.max_error) throw py::value_error("encode: relative=True needs max_error");
+      if(o.frame_times && (o.start_frame || o.sample_rate))
+        throw py::value_error("encode: frame_times and start_frame, sample_rate are exclusive: give one timing");
       Triangles t = triangles_from(triangles);
       const Frames_array f = frames_from(frames, "frames");
       Encoded encoded;
@@ -532,7 +552,8 @@ PYBIND11_MODULE(mesh_sequence_compression, m)
         "The header of a compressed stream, what `mesh_sequence_codec info --json` reports: format_version, bytes,\n"
         "vertices, frames, triangles, clusters, reference_bits, side_information_bits, residual_coder, lossless,\n"
         "trajectory_basis, principal_axes, connectivity (connectivity_hash, an int, when it is not in the stream),\n"
-        "target_bpvf, bpvf and sections (name -> bytes, in stream order).\n\n"
+        "target_bpvf, bpvf, sections (name -> bytes, in stream order) and frame_timing (default, and start_frame and\n"
+        "sample_rate, or frame_times: what encode() was given, float32 values).\n\n"
         "Raises CorruptedStreamError if the header is damaged or the data is not a stream of this package.");
 
   // The measures of metrics.h on two frame arrays.

@@ -123,6 +123,25 @@ def test_info_reports_the_header(grid, lossy):
     assert "connectivity_hash" not in info
 
 
+def test_frame_timing_is_kept_in_the_stream(grid, lossy):
+    frames, triangles = grid
+    data, _ = lossy
+    assert msc.info(data)["frame_timing"] == {"default": True, "start_frame": 0.0, "sample_rate": 1.0}
+    plain = msc.encode(triangles, frames, 8.0, clusters=4)
+    assert msc.encode(triangles, frames, 8.0, clusters=4, start_frame=0.0, sample_rate=1.0) == plain  # the default: no bytes
+    pc2 = msc.encode(triangles, frames, 8.0, clusters=4, start_frame=101.0, sample_rate=0.5)
+    info = msc.info(pc2)
+    assert info["format_version"] == 6 and info["sections"]["frame_timing"] == 9
+    assert info["frame_timing"] == {"default": False, "start_frame": 101.0, "sample_rate": 0.5}
+    times = [0.1 * k * k for k in range(frames.shape[0])]
+    mdd = msc.info(msc.encode(triangles, frames, 8.0, clusters=4, frame_times=times))["frame_timing"]
+    assert mdd["frame_times"] == [float(np.float32(t)) for t in times]
+    with pytest.raises(ValueError, match="exclusive"):
+        msc.encode(triangles, frames, frame_times=times, start_frame=1.0)
+    with pytest.raises(ValueError, match="frame times, the sequence"):
+        msc.encode(triangles, frames, frame_times=times[1:])
+
+
 def test_float64_frames_of_float32_values_give_the_same_stream(grid):
     frames, triangles = grid
     a = msc.encode(triangles, frames, 6.0, clusters=4)
