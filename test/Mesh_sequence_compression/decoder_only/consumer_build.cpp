@@ -10,7 +10,7 @@
 //                                    fused multiply-add gives another double than a product
 //                                    rounded then added (the truth, computed through a
 //                                    volatile); exit 1 if a codec function gives the fused one
-//   consumer_build IN.msc OUT.pc2    decodes IN and writes its frames as the PC2 file that
+//   consumer_build IN.msc OUT.pc2    decodes IN and writes its frames (and timing) as the PC2 file that
 //                                    `mesh_sequence_codec decode` writes, byte for byte, whose
 //                                    SHA-256 the script compares with golden/decoded_sha256.txt
 
@@ -23,6 +23,7 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace MSCI = CGAL::Mesh_sequence_compression::internal;
@@ -179,7 +180,13 @@ int decode_to_pc2(const char* in_name, const char* out_name)
   const std::size_t V = decoder.number_of_vertices(), F = decoder.number_of_frames();
   std::vector<double> xyz(3 * V * F);
   decoder.decode_frames(0, F, xyz.data());
-  // little-endian PC2, as IO::write_PC2 writes it with the default start frame and rate
+  // little-endian PC2, as the tool's decode writes it: the stream's timing, MDD times as a
+  // start frame and sample rate at the default frame rate (the tool's --fps default)
+  const CGAL::Mesh_sequence_compression::Frame_timing timing = decoder.frame_timing();
+  std::pair<float, float> start_and_rate(timing.start_frame(), timing.sample_rate());
+  if(timing.has_frame_times())
+    start_and_rate =
+      timing.start_frame_and_sample_rate(CGAL::Mesh_sequence_compression::Frame_timing::default_frames_per_second);
   std::vector<std::uint8_t> bytes;
   auto u32 = [&](std::uint32_t v) {
     for(int i = 0; i < 4; ++i) bytes.push_back(std::uint8_t(v >> (8 * i)));
@@ -193,8 +200,8 @@ int decode_to_pc2(const char* in_name, const char* out_name)
   bytes.insert(bytes.end(), magic, magic + 12);
   u32(1);
   u32(std::uint32_t(V));
-  f32(0.f);
-  f32(1.f);
+  f32(start_and_rate.first);
+  f32(start_and_rate.second);
   u32(std::uint32_t(F));
   for(double x : xyz) f32(static_cast<float>(x));
   std::ofstream out(out_name, std::ios::binary);
