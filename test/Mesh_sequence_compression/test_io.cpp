@@ -961,16 +961,16 @@ MSC_TEST_CASE("mesh/bad_input_each_has_its_error")
   Surface_mesh sm;
   const std::string v4 = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
   MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("quad.obj", v4 + "f 1 2 3\nf 1 2 3 4\n"), sm),
-                   Invalid_input_error, "quad.obj: non-triangle face 1 (4 vertices)");
+                   Invalid_input_error, "quad.obj:6: face 1 has 4 vertices; only triangle meshes are supported");
   MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("range.obj", v4 + "f 1 2 3\nf 1 2 5\n"), sm),
-                   Invalid_input_error, "range.obj: face 1 refers to a vertex out of range");
-  // OBJ index 0 does not exist; CGAL's reader maps it to one past the last vertex
+                   Invalid_input_error, "range.obj:6: face 1 refers to vertex 5, the file has 4 vertices");
+  // OBJ index 0 does not exist (CGAL's reader mapped it to one past the last vertex)
   MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("zero.obj", v4 + "f 1 2 0\n"), sm),
-                   Invalid_input_error, "zero.obj: face 0 refers to a vertex out of range");
+                   Invalid_input_error, "zero.obj:5: face 0: vertex index 0 does not exist");
   MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("negrange.obj", v4 + "f 1 2 -7\n"), sm),
-                   IO_error, "negrange.obj: cannot be read");
+                   Invalid_input_error, "negrange.obj:5: face 0: vertex index -7 refers before the first vertex");
   MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("repeat.obj", v4 + "f 1 2 2\n"), sm),
-                   Invalid_input_error, "repeat.obj: face 0 repeats a vertex");
+                   Invalid_input_error, "repeat.obj:5: face 0 repeats a vertex");
   // three triangles on the edge (0, 1)
   MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(
                      file("fin.obj", v4 + "v 1 1 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n"), sm),
@@ -984,9 +984,9 @@ MSC_TEST_CASE("mesh/bad_input_each_has_its_error")
                    Invalid_input_error, "non-manifold or inconsistently oriented");
   MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("noface.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), sm),
                    IO_error, "noface.off");
-  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("empty.obj", ""), sm), IO_error, "empty.obj: cannot be read as a obj file");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("empty.obj", ""), sm), IO_error, "empty.obj: the mesh has no vertex");
   MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("syntax.obj", "v 0 0 0\nqq 1 2\n"), sm), IO_error,
-                   "syntax.obj: cannot be read");
+                   "syntax.obj:2: unknown statement 'qq'");
   MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("mesh.stl", "solid x\nendsolid x\n"), sm), IO_error,
                    "unsupported mesh file extension '.stl'");
   MSC_CHECK_THROWS(MSC::IO::read_reference_mesh((dir / "missing.obj").string(), sm), IO_error, "missing.obj: no such file");
@@ -1001,6 +1001,128 @@ MSC_TEST_CASE("mesh/bad_input_each_has_its_error")
     MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("nan.ply", b.b), sm), Invalid_input_error,
                      "nan.ply: vertex 2 has a non-finite coordinate");
   }
+}
+
+// Our OBJ reader refuses what CGAL's polygon-soup reader read leniently (`f 10.9 9xyz 2` was
+// `f 10 9 2`), and names the file and the line of every error.
+MSC_TEST_CASE("mesh/obj_tokens_strict_errors_name_the_line")
+{
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  auto file = [&](const std::string& name, const std::string& text) {
+    write_text(dir / name, text);
+    return (dir / name).string();
+  };
+  std::string v10;
+  for(int i = 0; i < 10; ++i)
+    v10 += "v " + std::to_string(i) + " " + std::to_string(i * i) + " 0\n";
+  const std::string v4 = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
+  Surface_mesh sm;
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_sequence(file("issue.obj", v10 + "f 10.9 9xyz 2\n")), IO_error,
+                   "issue.obj:11: face 0: '10.9' is not a vertex index");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_sequence(file("issue2.obj", v10 + "f 10 9xyz 2\n")), IO_error,
+                   "issue2.obj:11: face 0: '9xyz' is not a vertex index");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_sequence(file("coord.obj", "v 0 0 1.0abc\n" + v4 + "f 2 3 4\n")), IO_error,
+                   "coord.obj:1: vertex 0: '1.0abc' is not a number");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_sequence(file("few.obj", "v 0 0\n" + v4 + "f 2 3 4\n")), IO_error,
+                   "few.obj:1: vertex 0 has 2 coordinates");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_sequence(file("tex.obj", v4 + "vt 0 0\nf 1/1 2/x 3/1\n")), IO_error,
+                   "tex.obj:6: face 0: '2/x' is not a vertex index");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_sequence(file("slash.obj", v4 + "f 1/ 2 3\n")), IO_error,
+                   "slash.obj:5: face 0: '1/' is not a vertex index");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("zero.obj", v4 + "f 1 2 0\n"), sm), Invalid_input_error,
+                   "zero.obj:5: face 0: vertex index 0 does not exist");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("big.obj", v4 + "f 1 2 99999999999999999999999\n"), sm),
+                   Invalid_input_error, "big.obj:5: face 0: vertex index 99999999999999999999999 overflows");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("bigneg.obj", v4 + "f 1 2 -99999999999999999999999\n"), sm),
+                   Invalid_input_error, "bigneg.obj:5: face 0: vertex index -99999999999999999999999 overflows");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("far.obj", v4 + "\nf 1 2 5\n"), sm), Invalid_input_error,
+                   "far.obj:6: face 0 refers to vertex 5, the file has 4 vertices");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("line.obj", v4 + "l 1 2\nf 1 2 3\n"), sm), IO_error,
+                   "line.obj:5: 'l' statements (line elements) are not supported");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("two.obj", v4 + "f 1 2\n"), sm), IO_error,
+                   "two.obj:5: face 0 has 2 vertices");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("inf.obj", v4 + "v 1e999 0 0\nf 1 2 3\n"), sm), IO_error,
+                   "inf.obj:5: vertex 4: '1e999' is out of the range of double");
+  // a quad is refused naming the face, its line and the way out
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("quad.obj", v4 + "# a comment\nf 1 2 3\nf 1 3 4 2\n"), sm),
+                   Invalid_input_error, "quad.obj:7: face 1 has 4 vertices; only triangle meshes are supported");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("quad2.obj", v4 + "f 1 3 4 2\n"), sm), Invalid_input_error,
+                   "--triangulate");
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"), sm),
+                   Invalid_input_error, "quad.off: face 0 has 4 vertices");
+  // a frame file is read by the same reader
+  write_text(dir / "f0.obj", v4 + "f 1 2 3\n");
+  write_text(dir / "f1.obj", v4 + "f 1 2 3x\n");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_frames({(dir / "f0.obj").string(), (dir / "f1.obj").string()}), IO_error,
+                   "f1.obj:5: face 0: '3x' is not a vertex index");
+
+  // What the reader accepts: i, i/t, i/t/n, i//n, negative indices relative to the vertices
+  // read so far, w, comments, line continuations, CRLF, the statements it ignores.
+  const Mesh_sequence seq = MSC::IO::read_mesh_sequence(file(
+    "good.obj", "mtllib a.mtl\r\no thing\r\n# comment\r\nv 0 0 0 1\r\nv +1 0 0\r\nv 0 1 \\\r\n  0\r\nvt 0 0\r\nvn 0 0 1\r\n"
+                "g part\r\nusemtl m\r\ns off\r\nf 1/1 2/1 3/1 # trailing comment\r\nv 1 1 0\r\nf -3//1 -1//1 -2//1\r\n"
+                "v 0 0 1\r\nf 1/1/1 3/1/1 5/1/1\r\n"));
+  MSC_REQUIRE(seq.number_of_vertices() == 5);
+  const std::vector<Mesh_sequence::Triangle> expected = {{{0, 1, 2}}, {{1, 3, 2}}, {{0, 2, 4}}};
+  MSC_CHECK(seq.triangles() == expected);
+  MSC_CHECK(seq.position(0, 2)[1] == 1.0 && seq.position(0, 1)[0] == 1.0);
+}
+
+// triangulate_faces(true): polygons become triangles (CGAL's triangulate_faces), the vertices
+// are kept in place, and frame files must repeat the reference's polygons exactly.
+MSC_TEST_CASE("mesh/triangulate_faces_parameter")
+{
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  auto file = [&](const std::string& name, const std::string& text) {
+    write_text(dir / name, text);
+    return (dir / name).string();
+  };
+  auto cube = [](double shift) {
+    std::string s;
+    for(int i = 0; i < 8; ++i)
+      s += "v " + std::to_string((i & 1) + shift) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string(i >> 2) + "\n";
+    return s + "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  };
+  const auto tri = MSC::parameters::triangulate_faces(true);
+  Surface_mesh sm;
+  MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("cube.obj", cube(0)), sm), Invalid_input_error,
+                   "cube.obj:9: face 0 has 4 vertices");
+  MSC::IO::read_reference_mesh(file("cube.obj", cube(0)), sm, tri);
+  MSC_CHECK(num_vertices(sm) == 8 && num_faces(sm) == 12 && CGAL::is_closed(sm) && CGAL::is_triangle_mesh(sm));
+  MSC_CHECK(get(CGAL::vertex_point, sm, *std::next(vertices(sm).begin(), 5)) == K::Point_3(1, 0, 1));
+  Polyhedron P;
+  MSC::IO::read_reference_mesh(file("cube.obj", cube(0)), P, tri);
+  MSC_CHECK(P.size_of_vertices() == 8 && P.size_of_facets() == 12);
+  const Mesh_sequence one = MSC::IO::read_mesh_sequence((dir / "cube.obj").string(), tri);
+  MSC_REQUIRE(one.number_of_triangles() == 12 && one.number_of_vertices() == 8);
+  MSC_CHECK(one.position(0, 5)[0] == 1.0 && one.position(0, 5)[2] == 1.0);
+  write_text(dir / "c.pc2", pc2_bytes(8, 2, simple_value));
+  const Mesh_sequence cached = MSC::IO::read_mesh_sequence((dir / "cube.obj").string(), {(dir / "c.pc2").string()}, tri);
+  MSC_CHECK(cached.triangles() == one.triangles() && cached.number_of_frames() == 2);
+  // frames: triangulated once, on the first file; the others must have the same polygons
+  fs::create_directories(dir / "frames");
+  for(int k = 0; k < 3; ++k)
+    write_text(dir / "frames" / ("c" + std::to_string(k) + ".obj"), cube(k));
+  const Mesh_sequence frames = MSC::IO::read_mesh_frames_in_folder((dir / "frames").string(), tri);
+  MSC_REQUIRE(frames.number_of_frames() == 3);
+  MSC_CHECK(frames.triangles() == one.triangles());
+  MSC_CHECK(frames.position(2, 0)[0] == 2.0);
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_frames_in_folder((dir / "frames").string()), Invalid_input_error,
+                   "c0.obj:9: face 0 has 4 vertices");
+  std::string turned = cube(1);
+  turned.replace(turned.find("f 1 2 6 5"), 9, "f 2 6 5 1"); // the same quad from another corner
+  file("turned.obj", turned);
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_frames({(dir / "cube.obj").string(), (dir / "turned.obj").string()}, tri),
+                   Invalid_input_error, "turned.obj:11: connectivity differs from the reference");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_frames({(dir / "cube.obj").string(), (dir / "turned.obj").string()}, tri),
+                   Invalid_input_error, "at face 2: (1, 5, 4, 0) instead of (0, 1, 5, 4)");
+  // a triangle mesh is left as it is
+  const Mesh_sequence tetra = MSC::IO::read_mesh_sequence(file("tetra.obj", tetra_obj), tri);
+  MSC_CHECK(tetra.triangles() == tetra_triangles);
+  // OFF goes through CGAL's reader, then the same triangulation
+  const Mesh_sequence off = MSC::IO::read_mesh_sequence(
+    file("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"), tri);
+  MSC_CHECK(off.number_of_triangles() == 2 && off.number_of_vertices() == 4);
 }
 
 // ================================================================ sequences of mesh files
@@ -1045,7 +1167,7 @@ MSC_TEST_CASE("frames/list_and_folder")
   other.replace(other.find("f 1 5 4"), 7, "f 5 4 1"); // face 1, same triangle rotated: different
   write_text(dir / "rot.obj", other);
   MSC_CHECK_THROWS(MSC::IO::read_mesh_frames({(frames / "frame0.obj").string(), (dir / "rot.obj").string()}),
-                   Invalid_input_error, "rot.obj: connectivity differs from the reference");
+                   Invalid_input_error, "rot.obj:7: connectivity differs from the reference");
   MSC_CHECK_THROWS(MSC::IO::read_mesh_frames({(frames / "frame0.obj").string(), (dir / "rot.obj").string()}),
                    Invalid_input_error, "at face 1: (4, 3, 0) instead of (0, 4, 3)");
   write_text(dir / "fewer.obj", tetra_obj_shifted(0).substr(0, tetra_obj_shifted(0).rfind("f ")));

@@ -54,6 +54,7 @@ CGAL_MSC_NAMED_PARAMETER_TAG(principal_axes)
 CGAL_MSC_NAMED_PARAMETER_TAG(target_kg_error)
 CGAL_MSC_NAMED_PARAMETER_TAG(max_vertex_error)
 CGAL_MSC_NAMED_PARAMETER_TAG(relative_max_vertex_error)
+CGAL_MSC_NAMED_PARAMETER_TAG(triangulate_faces)
 #undef CGAL_MSC_NAMED_PARAMETER_TAG
 
 // Our parameters, one a line: the member and free functions of each (its tag is NAME##_t above).
@@ -82,7 +83,8 @@ CGAL_MSC_NAMED_PARAMETER_TAG(relative_max_vertex_error)
   X(principal_axes)                          \
   X(target_kg_error)                         \
   X(max_vertex_error)                        \
-  X(relative_max_vertex_error)
+  X(relative_max_vertex_error)                \
+  X(triangulate_faces)
 
 // The CGAL parameters the package reads, one a line (function name, CGAL tag type), so that
 // our chains continue after them.
@@ -194,6 +196,11 @@ template <typename K> unspecified_type max_vertex_error(const K& k);
 /// The same bound as `max_vertex_error`, given as a fraction of the bounding-box diagonal of frame 0
 /// (a positive `double`).
 template <typename K> unspecified_type relative_max_vertex_error(const K& k);
+/// Whether the mesh readers (`IO::read_reference_mesh()`, `IO::read_mesh_sequence()`,
+/// `IO::read_mesh_frames()`) triangulate a file's polygons with
+/// `CGAL::Polygon_mesh_processing::triangulate_faces()` instead of refusing them (a `bool`;
+/// default `false`). The vertices are kept, in their order.
+template <typename K> unspecified_type triangulate_faces(const K& k);
 /// A readable vertex property map giving each vertex its cluster index in [0, K).
 template <typename K> unspecified_type vertex_cluster_map(const K& k);
 /// A callable `void(const char* stage, double fraction)` informed of the encoder's progress.
