@@ -356,7 +356,7 @@ def test_read_mesh(tmp_path):
     with pytest.raises(OSError, match="no such file"):
         msc.read_mesh(tmp_path / "absent.obj")
     (tmp_path / "quad.obj").write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n")
-    with pytest.raises(ValueError, match="non-triangle face"):
+    with pytest.raises(ValueError, match=r"quad\.obj:5: face 0 has 4 vertices; only triangle meshes"):
         msc.read_mesh(tmp_path / "quad.obj")
 
 
