@@ -73,8 +73,10 @@ namespace CGAL {
 /// semi-definite (obtuse triangles keep their negative cotangents). A vertex mass is floored at
 /// \f$10^{-12}\f$ times the mean vertex mass. A vertex in no face is a connected component of
 /// its own (its floored mass as area, only its constant mode, eccentricity 0). A mesh with no
-/// vertex, a non-triangular face, a non-finite coordinate, or zero total area is rejected with
-/// `Mesh_sequence_compression::Invalid_input_error`.
+/// vertex, a non-triangular face, a non-finite coordinate, zero total area, or a connected
+/// component of two or more vertices with zero area (all its triangles degenerate: it has no
+/// spectrum; the message names the component, its number of vertices and one of them) is
+/// rejected with `Mesh_sequence_compression::Invalid_input_error`.
 ///
 /// <b>Number of eigenpairs.</b> \f$N\f$ is the requested number per component, its constant
 /// mode included; component \f$c\f$ gets \f$N_c = \min(N, n_c)\f$ (`number_of_eigenpairs(c)`),

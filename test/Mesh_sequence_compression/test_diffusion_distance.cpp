@@ -750,6 +750,14 @@ MSC_TEST_CASE("invalid/rejected_with_clear_errors")
   flat.points = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
   flat.triangles = {{0, 1, 2}};
   MSC_CHECK_THROWS(Diffusion x(msc_test::to_mesh<Mesh>(flat)), MSC::Invalid_input_error, "zero");
+  // a zero-area component beside a sound one has no spectrum: named (its eigenvalues were 0,
+  // 240 and 1e18, from its floored masses)
+  Soup tet_and_line = tet;
+  for(double x : {5., 6., 7., 8.}) tet_and_line.points.push_back({{x, 0, 0}});
+  tet_and_line.triangles.push_back({{4, 5, 6}});
+  tet_and_line.triangles.push_back({{4, 6, 7}});
+  MSC_CHECK_THROWS(Diffusion x(msc_test::to_mesh<Mesh>(tet_and_line)), MSC::Invalid_input_error,
+                   "connected component 1 (4 vertices, vertex 4 among them) has zero area");
 
   const Mesh ok = msc_test::to_mesh<Mesh>(tet);
   MSC_CHECK_THROWS(Diffusion x(ok, MSCP::number_of_eigenpairs(0)), MSC::Invalid_input_error, "number_of_eigenpairs");

@@ -571,6 +571,24 @@ compute_laplace_beltrami_spectrum(const Eigen::SparseMatrix<double>& stiffness,
     s.area += mass[static_cast<Eigen::Index>(v)];
   }
 
+  // A component whose triangles all have zero area (its vertices on a point or a line) has no
+  // spectrum: its floored masses would give meaningless eigenvalues (zeros). A lone vertex is
+  // fine: it only has its constant mode.
+  for(std::size_t c = 0; c < nc; ++c)
+  {
+    const std::vector<std::size_t>& vs = result.components[c].vertices;
+    if(vs.size() < 2)
+      continue;
+    double area = 0.;
+    for(std::size_t v : vs)
+      area += mass_in[static_cast<Eigen::Index>(v)];
+    if(!(area > mass_floor * mean_mass * double(vs.size())))
+      throw Invalid_input_error("Heat_kernel_diffusion_distance_3: connected component " + std::to_string(c) + " ("
+                                + std::to_string(vs.size()) + " vertices, vertex " + std::to_string(vs.front())
+                                + " among them) has zero area: all its triangles are degenerate, so it has no "
+                                  "Laplace-Beltrami spectrum; remove it or repair it");
+  }
+
   for(std::size_t c = 0; c < nc; ++c)
   {
     Component_spectrum& s = result.components[c];
