@@ -82,7 +82,7 @@ endif()
 if(TARGET mesh_sequence_codec AND TARGET make_sample_sequence)
   # gltf_out: glTF output of the sample; gltf_in: import of the shared glTF files, encode
   # --gltf, decode to .glb (skipped without the shared data)
-  set(steps stats compare errors codec no_connectivity formats golden verify gltf_in file_safety)
+  set(steps stats compare errors codec no_connectivity formats golden verify gltf_in file_safety mesh_input)
   if(MSC_TOOL_HAS_GLTF)
     list(APPEND steps gltf_out)
   endif()

@@ -83,25 +83,40 @@ inline bool has_extension(const std::string& file, const std::string& ext)
 
 /// The sequence of reference mesh `mesh` whose frames are `frames`: PC2 or MDD caches
 /// (concatenated in order, formats may be mixed), or mesh files (OBJ/OFF/PLY, one per frame),
-/// or a folder of mesh files.
-inline MSC::Mesh_sequence load_sequence(const std::string& mesh, const std::vector<std::string>& frames)
+/// or a folder of mesh files. `mesh` gives the connectivity; mesh files must have its faces.
+/// With `triangulate` (--triangulate), its polygons are triangulated, once: every frame gets
+/// the same triangles.
+inline MSC::Mesh_sequence load_sequence(const std::string& mesh, const std::vector<std::string>& frames,
+                                        bool triangulate = false)
 {
   if(frames.empty())
     throw Usage_error("no frames given (--frames)");
+  const auto np = MSC::parameters::triangulate_faces(triangulate);
   bool all_caches = true;
   for(const std::string& f : frames) all_caches = all_caches && (has_extension(f, ".pc2") || has_extension(f, ".mdd"));
   if(all_caches)
-    return MSC::IO::read_mesh_sequence(mesh, frames);
-  if(frames.size() == 1 && std::filesystem::is_directory(frames.front()))
-    return MSC::IO::read_mesh_frames_in_folder(frames.front());
+    return MSC::IO::read_mesh_sequence(mesh, frames, np);
   std::vector<std::string> files;
   files.push_back(mesh);
-  files.insert(files.end(), frames.begin(), frames.end());
-  MSC::Mesh_sequence seq = MSC::IO::read_mesh_frames(files);
+  if(frames.size() == 1 && std::filesystem::is_directory(frames.front())) {
+    const std::vector<std::string> in_folder = MSC::IO::internal::mesh_files_in_folder(frames.front());
+    files.insert(files.end(), in_folder.begin(), in_folder.end());
+  } else {
+    files.insert(files.end(), frames.begin(), frames.end());
+  }
+  MSC::Mesh_sequence seq = MSC::IO::read_mesh_frames(files, np);
   // The reference mesh gave the connectivity; the frames are the files after it.
   MSC::Mesh_sequence out(seq.number_of_vertices(), seq.triangles());
   for(std::size_t f = 1; f < seq.number_of_frames(); ++f) out.append_frame(seq.frame(f));
   return out;
+}
+
+/// --triangulate, for the commands that read mesh files.
+inline void add_triangulate_flag(CLI::App& app, bool& triangulate)
+{
+  app.add_flag("--triangulate", triangulate,
+               "triangulate the polygons of the mesh files (CGAL::Polygon_mesh_processing::triangulate_faces, "
+               "vertices kept) instead of refusing them; frame files must have the reference's polygons");
 }
 
 /// Writes each item of report_encoding() or report_stream_header() into `out`, named values as

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// mesh_sequence_codec compare --mesh REF --frames A.pc2 [...] --against B.pc2 [...] [--json]
+// mesh_sequence_codec compare --mesh REF --frames A.pc2 [...] --against B.pc2 [...] [--triangulate] [--json]
 // Errors of sequence B against sequence A (the original): KG, RMSE, max error and STED
 // (Váša & Skala 2011, with the defaults of the authors' tool; see Sted_evaluator).
 
@@ -26,10 +26,12 @@ inline int run_compare(int argc, char** argv)
   app.add_option("--mesh", mesh, "reference mesh (OBJ/OFF/PLY)")->required();
   app.add_option("--frames", frames, "the original frames: PC2 caches or mesh files")->required();
   app.add_option("--against", against, "the frames to measure: PC2 caches or mesh files")->required();
+  bool triangulate = false;
+  add_triangulate_flag(app, triangulate);
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
-    const MSC::Mesh_sequence a = load_sequence(mesh, frames);
-    const MSC::Mesh_sequence b = load_sequence(mesh, against);
+    const MSC::Mesh_sequence a = load_sequence(mesh, frames, triangulate);
+    const MSC::Mesh_sequence b = load_sequence(mesh, against, triangulate);
     const double diagonal = MSC::bounding_box_diagonal(a, 0);
     const double rmse = MSC::rmse(a, b);
     json out;

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // mesh_sequence_codec convert --mesh REF --frames A.pc2|A.mdd [...] -o OUT.pc2|OUT.mdd|OUT.glb|OUT.gltf
-//                             [--fps R] [--step] [--gltf-max-frames N] [--json]
+//                             [--fps R] [--step] [--gltf-max-frames N] [--triangulate] [--json]
 // Writes any sequence (a mesh and PC2 or MDD caches, or mesh files) in the format of the
 // output's extension. Positions are float32 in every output format, so a PC2 or MDD input is
 // carried bit for bit; times are not: PC2 output has start frame 0 and sample rate 1, MDD and
@@ -31,6 +31,8 @@ inline int run_convert(int argc, char** argv)
   app.add_option("-o,--output", output, "the file to write, by its extension: .pc2, .mdd, or .glb/.gltf; - for standard output (PC2, or --format mdd)")->required();
   Sequence_output_options output_options;
   add_sequence_output_options(app, output_options);
+  bool triangulate = false;
+  add_triangulate_flag(app, triangulate);
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
     const Stopwatch clock;
@@ -39,7 +41,7 @@ inline int run_convert(int argc, char** argv)
     inputs.push_back(mesh);
     check_not_an_input(output, inputs);
     std::ostream& summary = summary_stream(is_standard_stream(output));
-    const MSC::Mesh_sequence seq = load_sequence(mesh, frames);
+    const MSC::Mesh_sequence seq = load_sequence(mesh, frames, triangulate);
     write_sequence(output, seq, output_options);
     json out;
     out["output"] = output;

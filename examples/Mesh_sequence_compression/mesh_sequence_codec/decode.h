@@ -1,8 +1,8 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// mesh_sequence_codec decode IN -o OUT.pc2|OUT.mdd|OUT.glb|OUT.gltf [--mesh-out REF.obj]
-//                            [--frames I:J | --first N --last M] [--reference-mesh MESH]
+// mesh_sequence_codec decode IN|- -o OUT.pc2|OUT.mdd|OUT.glb|OUT.gltf [--mesh-out REF.obj]
+//                            [--frames I:J | --first N --last M] [--reference-mesh MESH [--triangulate]]
 //                            [--fps R] [--step] [--quiet] [--json]
 // Decompresses a stream into a PC2 or MDD cache or a glTF morph-target animation (by the
 // extension of -o), and the reference mesh; --frames I:J decodes frames
@@ -21,29 +21,45 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 namespace mesh_sequence_codec {
 
-/// Opens a compressed file for the decoder, with the usual errors; "-" reads standard input
-/// (the decoder reads the whole stream first, so a pipe is fine).
+/// The name of a compressed input in messages: its file name, or "standard input" for "-".
+inline std::string input_name(const std::string& input)
+{
+  return is_standard_stream(input) ? std::string("standard input") : input;
+}
+
+/// The bytes of a compressed file, with the usual errors; "-" reads standard input to its end
+/// (the decoder needs the whole stream first, so a pipe is fine).
+inline std::vector<std::uint8_t> read_compressed_bytes(const std::string& input)
+{
+  std::ifstream file;
+  if(!is_standard_stream(input)) {
+    file.open(input, std::ios::binary);
+    if(!file) throw MSC::IO_error(input + ": cannot open the file for reading");
+  }
+  std::istream& is = is_standard_stream(input) ? std::cin : file;
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+  if(is.bad()) throw MSC::IO_error(input_name(input) + ": read error");
+  return bytes;
+}
+
+/// Opens a compressed file (read_compressed_bytes(): "-" is standard input) for the decoder;
+/// the errors name the input.
 inline CGAL::Mesh_sequence_decoder open_compressed(const std::string& input)
 {
-  if(is_standard_stream(input)) {
-    try {
-      return CGAL::Mesh_sequence_decoder(std::cin);
-    } catch(const MSC::Corrupted_stream_error& e) {
-      throw MSC::Corrupted_stream_error(std::string("standard input: ") + e.what());
-    }
-  }
-  std::ifstream is(input, std::ios::binary);
-  if(!is) throw MSC::IO_error(input + ": cannot open the file for reading");
+  std::vector<std::uint8_t> bytes = read_compressed_bytes(input);
   try {
-    return CGAL::Mesh_sequence_decoder(is);
+    return CGAL::Mesh_sequence_decoder(std::move(bytes));
   } catch(const MSC::Corrupted_stream_error& e) {
-    throw MSC::Corrupted_stream_error(input + ": " + e.what());
+    throw MSC::Corrupted_stream_error(input_name(input) + ": " + e.what());
   }
 }
 
@@ -70,13 +86,13 @@ inline std::pair<std::size_t, std::size_t> parse_frame_range(const std::string& 
 /// Gives `decoder` the receiver's mesh `reference_mesh` (--reference-mesh), refused for a
 /// stream that carries its connectivity or a mesh whose connectivity does not match.
 inline void use_reference_mesh(CGAL::Mesh_sequence_decoder& decoder, const std::string& input,
-                               const std::string& reference_mesh)
+                               const std::string& reference_mesh, bool triangulate)
 {
   if(decoder.has_connectivity())
     throw MSC::Invalid_input_error(input + ": the stream carries its connectivity: --reference-mesh is only for "
                                            "streams of encode --no-connectivity");
   CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3> sm;
-  MSC::IO::read_reference_mesh(reference_mesh, sm);
+  MSC::IO::read_reference_mesh(reference_mesh, sm, MSC::parameters::triangulate_faces(triangulate));
   try {
     decoder.set_reference_connectivity(sm);
   } catch(const MSC::Invalid_input_error& e) {
@@ -107,6 +123,8 @@ inline int run_decode(int argc, char** argv)
                  "encode --mesh, same triangles and vertex order (checked)");
   Sequence_output_options output_options;
   add_sequence_output_options(app, output_options);
+  bool triangulate = false;
+  add_triangulate_flag(app, triangulate);
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
     const Stopwatch clock;
@@ -118,7 +136,7 @@ inline int run_decode(int argc, char** argv)
     if(!decoder.has_connectivity() && reference_mesh.empty())
       throw MSC::Invalid_input_error(input + ": the stream was encoded with --no-connectivity: give the receiver's mesh "
                                              "with --reference-mesh FILE");
-    if(!reference_mesh.empty()) use_reference_mesh(decoder, input, reference_mesh);
+    if(!reference_mesh.empty()) use_reference_mesh(decoder, input, reference_mesh, triangulate);
     std::size_t end = last == 0 ? decoder.number_of_frames() : last;
     if(!frame_range.empty()) std::tie(first, end) = parse_frame_range(frame_range, decoder.number_of_frames());
     MSC::Mesh_sequence seq;

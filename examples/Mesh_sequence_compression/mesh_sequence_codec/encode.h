@@ -4,7 +4,7 @@
 // mesh_sequence_codec encode (--mesh REF --frames A.pc2 [A2.pc2 ...] | --gltf SCENE.glb [--animation NAME|N]
 //                            [--fps R] [--weld]) -o OUT
 //                            (--bpvf R | --kg P | --max-error E [--relative] | --lossless) [--clusters K]
-//                            [--threads N] [--no-connectivity] [--quiet] [--json]
+//                            [--threads N] [--no-connectivity] [--triangulate] [--quiet] [--json]
 // Compresses a sequence at a target rate, to a KG error, within a guaranteed maximum vertex
 // error, or losslessly (float32 coordinates bit for bit);
 // --no-connectivity leaves the connectivity out, for a receiver that has the mesh
@@ -84,6 +84,8 @@ inline int run_encode(int argc, char** argv)
   app.add_flag("--no-connectivity", no_connectivity,
                "leave the connectivity and vertex order out of the stream (a hash of them is kept), for a receiver "
                "that already has the mesh: decode then needs --reference-mesh with that mesh");
+  bool triangulate = false;
+  add_triangulate_flag(app, triangulate);
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
     const bool quality = kg_option->count() > 0 || max_error_option->count() > 0;
@@ -108,8 +110,8 @@ inline int run_encode(int argc, char** argv)
       no_gltf_support();
 #endif
     } else {
-      MSC::IO::read_reference_mesh(mesh, sm);
-      seq = load_sequence(mesh, frames);
+      MSC::IO::read_reference_mesh(mesh, sm, MSC::parameters::triangulate_faces(triangulate));
+      seq = load_sequence(mesh, frames, triangulate);
     }
     const double load_seconds = clock.seconds();
     // without --clusters the encoder chooses the number of clusters (1, 30, 60, ...),

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// mesh_sequence_codec segment --mesh M [--frames F.pc2 ...] [--clusters K] [-o seg.ply]
-//                             [--labels labels.txt] [--threads N] [--quiet] [--json]
+// mesh_sequence_codec segment --mesh M [--frames F.pc2 ...] [--clusters K] [-o seg.ply|-]
+//                             [--labels labels.txt|-] [--triangulate] [--threads N] [--quiet] [--json]
 // Reeb-graph segmentation of the reference mesh: a PLY coloured by cluster, the cluster of
 // each vertex, and with frames the motion-compensation errors before and after refinement.
 
@@ -10,6 +10,7 @@
 #define MESH_SEQUENCE_CODEC_SEGMENT_H
 
 #include "common.h"
+#include "sequence_output.h"
 
 #include <CGAL/Reeb_graph_segmentation.h>
 #include <CGAL/Mesh_sequence_compression/internal/support/atomic_file.h>
@@ -47,7 +48,8 @@ inline std::array<int, 3> cluster_colour(std::size_t k)
   return {{int(std::lround(255 * r)), int(std::lround(255 * g)), int(std::lround(255 * b))}};
 }
 
-/// Writes an ASCII PLY of frame 0 of `seq` with one colour per cluster.
+/// Writes an ASCII PLY of frame 0 of `seq` with one colour per cluster; "-" writes it to
+/// standard output (through /dev/stdout, which the atomic writer writes in place).
 inline void write_segmentation_PLY(const std::string& filename, const MSC::Mesh_sequence& seq,
                                    const std::vector<std::size_t>& cluster)
 {
@@ -64,7 +66,9 @@ inline void write_segmentation_PLY(const std::string& filename, const MSC::Mesh_
   }
   for(const auto& t : seq.triangles()) os << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
   const std::string text = os.str();
-  MSC::internal::write_file_atomically(filename, [&](std::ostream& out) { out << text; });
+  if(is_standard_stream(filename)) std::cout.flush();
+  MSC::internal::write_file_atomically(is_standard_stream(filename) ? std::string("/dev/stdout") : filename,
+                                       [&](std::ostream& out) { out << text; });
 }
 
 inline int run_segment(int argc, char** argv)
@@ -86,22 +90,34 @@ inline int run_segment(int argc, char** argv)
     ->check(CLI::Range(1u, std::numeric_limits<unsigned>::max()));
   app.add_option("--eigenpairs", eigenpairs, "Laplace-Beltrami eigenpairs of the diffusion distance")
     ->check(CLI::Range(1u, std::numeric_limits<unsigned>::max()));
-  app.add_option("-o,--output", ply, "PLY file of the reference mesh, one colour per cluster");
-  app.add_option("--labels", labels, "text file, the cluster index of each vertex, one a line in vertex order");
+  app.add_option("-o,--output", ply, "PLY file of the reference mesh, one colour per cluster; - for standard output "
+                                    "(the summary then goes to standard error)");
+  app.add_option("--labels", labels, "text file, the cluster index of each vertex, one a line in vertex order; - for "
+                                    "standard output");
   app.add_flag("--no-refine", no_refine, "skip boundary refinement (the partition Pi_0)");
   app.add_option("--threads", threads, "number of threads of the eigensolver (default: the hardware's; the result does not depend on it)")
     ->check(CLI::Range(1u, std::numeric_limits<unsigned>::max()));
+  bool triangulate = false;
+  add_triangulate_flag(app, triangulate);
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
     typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
     typedef CGAL::Surface_mesh<K::Point_3> Mesh;
     typedef CGAL::Reeb_graph_segmentation<Mesh> Segmentation;
+    std::vector<std::string> inputs = frames;
+    inputs.push_back(mesh);
+    // the outputs are checked before the work; both are text, so "-" may be a terminal
+    if(is_standard_stream(ply) && is_standard_stream(labels))
+      throw Usage_error("only one output can be standard output (-)");
+    if(!ply.empty() && !is_standard_stream(ply)) check_not_an_input(ply, inputs, {labels});
+    if(!labels.empty() && !is_standard_stream(labels)) check_not_an_input(labels, inputs, {ply});
+    std::ostream& summary = summary_stream(is_standard_stream(ply) || is_standard_stream(labels));
     Mesh tm;
-    MSC::IO::read_reference_mesh(mesh, tm);
+    MSC::IO::read_reference_mesh(mesh, tm, MSC::parameters::triangulate_faces(triangulate));
     MSC::Mesh_sequence seq;
     const bool with_frames = !frames.empty();
     if(with_frames) {
-      seq = load_sequence(mesh, frames);
+      seq = load_sequence(mesh, frames, triangulate);
       if(seq.number_of_vertices() != num_vertices(tm))
         throw MSC::Invalid_input_error(frames.front() + ": " + std::to_string(seq.number_of_vertices())
                                        + " vertices, the mesh has " + std::to_string(num_vertices(tm)));
@@ -129,7 +145,9 @@ inline int run_segment(int argc, char** argv)
       std::ostringstream os;
       for(std::size_t c : cluster) os << c << "\n";
       const std::string text = os.str();
-      MSC::internal::write_file_atomically(labels, [&](std::ostream& out) { out << text; });
+      if(is_standard_stream(labels)) std::cout.flush();
+      MSC::internal::write_file_atomically(is_standard_stream(labels) ? std::string("/dev/stdout") : labels,
+                                           [&](std::ostream& out) { out << text; });
     }
     json out;
     out["clusters"] = seg.number_of_clusters();
@@ -163,19 +181,19 @@ inline int run_segment(int argc, char** argv)
                       {"motion_refinement", s.seconds_motion_refinement},
                       {"errors", s.seconds_errors}};
     if(as_json) {
-      std::cout << out.dump() << std::endl;
+      summary << out.dump() << std::endl;
     } else if(!quiet) {
-      std::cout << "clusters: " << seg.number_of_clusters() << " (components: " << s.components << ")\n"
+      summary << "clusters: " << seg.number_of_clusters() << " (components: " << s.components << ")\n"
                 << "feature points: " << fp.size() << "\n"
                 << "Reeb graph: " << s.reeb_nodes << " nodes, " << s.reeb_edges << " edges, " << s.reeb_arcs
                 << " arcs (" << s.thin_arcs_merged << " thin ones merged); concavity: " << s.boundaries_moved << " of "
                 << s.boundaries << " boundaries moved (" << s.boundary_iterations << " levels tried)\n";
       if(with_frames)
-        std::cout << "E(Reeb nodes) = " << s.error_reeb_graph << "\n"
+        summary << "E(Reeb nodes) = " << s.error_reeb_graph << "\n"
                   << "E(Pi0) = " << s.error_unrefined << " (unrefined)\n"
                   << "E(concavity refinement alone) = " << s.error_concavity_refined << "\n"
                   << "E(Pi)  = " << s.error_refined << " (refined, " << s.motion_iterations << " iterations)\n";
-      std::cout << "seconds: " << seconds << " (eigenpairs " << s.seconds_eigenpairs << ")\n";
+      summary << "seconds: " << seconds << " (eigenpairs " << s.seconds_eigenpairs << ")\n";
     }
     return 0;
   });

@@ -1,11 +1,13 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// mesh_sequence_codec spectrum --mesh M [--eigenpairs N] [--threads N] [--json]
+// mesh_sequence_codec spectrum --mesh M [--eigenpairs N] [--threads N] [--triangulate] [--json]
 // Prints the N smallest Laplace–Beltrami eigenvalues of each connected component of a triangle
 // mesh (cotangent stiffness, lumped mass), ascending, and the seconds the eigenpair computation
 // took. With --json: one object {"eigenvalues": [...], "component_eigenvalues": [[...], ...],
-// "seconds": s, ...}, "eigenvalues" those of all components merged in ascending order.
+// "seconds": s, ...}, "eigenvalues" those of all components merged in ascending order. A
+// connected component of zero area (all its triangles degenerate) has no spectrum: an error
+// naming it (exit code 1).
 
 #ifndef MESH_SEQUENCE_CODEC_SPECTRUM_H
 #define MESH_SEQUENCE_CODEC_SPECTRUM_H
@@ -38,12 +40,14 @@ inline int run_spectrum(int argc, char** argv)
     ->check(CLI::Range(1u, std::numeric_limits<unsigned int>::max()));
   app.add_option("--threads", threads, "number of threads of the eigensolver (default: the hardware's; the result does not depend on it)")
     ->check(CLI::Range(1u, std::numeric_limits<unsigned>::max()));
+  bool triangulate = false;
+  add_triangulate_flag(app, triangulate);
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
     typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
     typedef CGAL::Surface_mesh<K::Point_3> Mesh;
     Mesh tm;
-    MSC::IO::read_reference_mesh(mesh, tm);
+    MSC::IO::read_reference_mesh(mesh, tm, MSC::parameters::triangulate_faces(triangulate));
     const Stopwatch clock;
     const CGAL::Heat_kernel_diffusion_distance_3<Mesh> dd(
       tm, MSC::parameters::number_of_eigenpairs(eigenpairs).number_of_threads(threads));

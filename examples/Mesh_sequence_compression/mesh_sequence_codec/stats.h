@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// mesh_sequence_codec stats --mesh REF --frames F.pc2 [F2.pc2 ...] [--json]
+// mesh_sequence_codec stats --mesh REF --frames F.pc2 [F2.pc2 ...] [--triangulate] [--json]
 // Loads a sequence and prints its statistics.
 
 #ifndef MESH_SEQUENCE_CODEC_STATS_H
@@ -44,10 +44,12 @@ inline int run_stats(int argc, char** argv)
   bool as_json = false;
   app.add_option("--mesh", mesh, "reference mesh (OBJ/OFF/PLY): connectivity and vertex order")->required();
   app.add_option("--frames", frames, "PC2 caches in frame order, or one mesh file per frame")->required();
+  bool triangulate = false;
+  add_triangulate_flag(app, triangulate);
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
     const Stopwatch clock;
-    const MSC::Mesh_sequence seq = load_sequence(mesh, frames);
+    const MSC::Mesh_sequence seq = load_sequence(mesh, frames, triangulate);
     const double load_seconds = clock.seconds();
     const std::size_t V = seq.number_of_vertices(), F = seq.number_of_frames();
     std::map<std::pair<std::size_t, std::size_t>, int> edge_use;

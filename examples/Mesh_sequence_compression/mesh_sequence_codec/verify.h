@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Mesh_sequence_compression contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// mesh_sequence_codec verify IN [--json]
+// mesh_sequence_codec verify IN|- [--reference-mesh REF [--triangulate]] [--json]
 // Checks a compressed stream without writing anything: the header (magic, version, CRC, counts,
 // the section table against the stream's size), the CRC of every section in stream order, then
 // decodes every frame, which checks the CRC of every chunk of the chunked sections (transforms,
@@ -33,20 +33,21 @@ inline int run_verify(int argc, char** argv)
   describe(app, "mesh_sequence_codec verify horse.msc --json");
   std::string input, reference_mesh;
   bool as_json = false, quiet = false;
-  app.add_option("input", input, "the compressed file")->required();
+  app.add_option("input", input, "the compressed file (- for standard input)")->required();
   app.add_option("--reference-mesh", reference_mesh,
                  "the receiver's mesh, for a stream of encode --no-connectivity (without it such a stream is "
                  "checked but not decoded)");
   add_quiet_flag(app, quiet);
+  bool triangulate = false;
+  add_triangulate_flag(app, triangulate);
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
     namespace MSCI = MSC::internal;
     // The decoder checks a section's CRC only when it first needs the section; verify checks
     // them all, in stream order, with the decoder's own functions, so that the message names
     // the first bad section.
-    std::ifstream is(input, std::ios::binary);
-    if(!is) throw MSC::IO_error(input + ": cannot open the file for reading");
-    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+    std::vector<std::uint8_t> bytes = read_compressed_bytes(input);
+    const std::string name = input_name(input);
     json sections = json::array();
     try {
       const MSCI::Stream_header h = MSCI::read_stream_header(bytes.data(), bytes.size(), bytes.size());
@@ -59,10 +60,10 @@ inline int run_verify(int argc, char** argv)
         sections.push_back(entry);
       }
     } catch(const MSC::Corrupted_stream_error& e) {
-      throw MSC::Corrupted_stream_error(input + ": " + e.what());
+      throw MSC::Corrupted_stream_error(name + ": " + e.what());
     }
     CGAL::Mesh_sequence_decoder decoder(std::move(bytes));
-    if(!reference_mesh.empty()) use_reference_mesh(decoder, input, reference_mesh);
+    if(!reference_mesh.empty()) use_reference_mesh(decoder, input, reference_mesh, triangulate);
     const bool decodable = decoder.knows_connectivity();
     if(decodable) {
       try {
@@ -70,7 +71,7 @@ inline int run_verify(int argc, char** argv)
         // decoder) so that a long stream is verified in the memory of one frame
         for(std::size_t f = 0; f < decoder.number_of_frames(); ++f) decoder.decode_frames(f, f + 1);
       } catch(const MSC::Corrupted_stream_error& e) {
-        throw MSC::Corrupted_stream_error(input + ": " + e.what());
+        throw MSC::Corrupted_stream_error(name + ": " + e.what());
       }
     }
     json out;
@@ -84,7 +85,7 @@ inline int run_verify(int argc, char** argv)
     if(as_json) {
       std::cout << out.dump() << std::endl;
     } else if(!quiet) {
-      std::cout << input << ": sound (format version " << decoder.format_version() << ", " << decoder.size_in_bytes()
+      std::cout << name << ": sound (format version " << decoder.format_version() << ", " << decoder.size_in_bytes()
                 << " bytes; header and " << sections.size() << " section CRCs checked"
                 << (decodable ? ", every frame decoded" : "; not decoded: encoded with --no-connectivity, give "
                                                           "--reference-mesh to decode it")
