@@ -1050,6 +1050,20 @@ MSC_TEST_CASE("mesh/obj_tokens_strict_errors_name_the_line")
                    "--triangulate");
   MSC_CHECK_THROWS(MSC::IO::read_reference_mesh(file("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"), sm),
                    Invalid_input_error, "quad.off: face 0 has 4 vertices");
+  // OFF: CGAL's reader took the number part of a token too; checked first
+  const std::string off3 = "OFF\n3 1 0\n0 0 0\n1 0 0\n";
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_sequence(file("b.off", off3 + "0 1 0\n3 0 1 2.9\n")), IO_error,
+                   "b.off:6: face 0: '2.9' is not a vertex index");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_sequence(file("c.off", off3 + "0 1 0.5abc\n3 0 1 2\n")), IO_error,
+                   "c.off:5: vertex 2: '0.5abc' is not a number");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_sequence(file("d.off", off3 + "0 1 0\n3 0 1 2x\n")), IO_error,
+                   "d.off:6: face 0: '2x' is not a vertex index");
+  MSC_CHECK_THROWS(MSC::IO::read_mesh_sequence(file("e.off", "OFF\n3 1.5 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")),
+                   IO_error, "e.off:2: '1.5' is not a whole number");
+  const Mesh_sequence coff = MSC::IO::read_mesh_sequence(
+    file("good.off", "COFF\n# a comment\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n"
+                     "3 0 1 2 0.5 0.5 0.5\n"));
+  MSC_CHECK(coff.number_of_vertices() == 3 && coff.number_of_triangles() == 1 && coff.position(0, 2)[1] == 1.0);
   // a frame file is read by the same reader
   write_text(dir / "f0.obj", v4 + "f 1 2 3\n");
   write_text(dir / "f1.obj", v4 + "f 1 2 3x\n");

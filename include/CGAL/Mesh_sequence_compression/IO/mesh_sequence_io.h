@@ -328,7 +328,72 @@ inline Invalid_input_error polygon_refused(const std::string& filename, const Po
                                "triangulate_faces(true))");
 }
 
-// Reads `filename` (OBJ by our strict reader, OFF and PLY by CGAL's) as a polygon soup and
+// Checks the tokens of an ASCII OFF file before CGAL's reader, which takes the number part of
+// a token (`2.9` or `2x` as the index 2, `1.0abc` as 1): the counts and the vertex indices of
+// the faces must be whole numbers, every other value wholly a number. The variants with a
+// dimension (`nOFF`, `4OFF`) and binary OFF are left to CGAL's reader alone.
+inline void check_OFF_tokens(const std::string& filename)
+{
+  std::ifstream is(filename, std::ios::binary);
+  std::string line;
+  std::size_t line_number = 0, vertices = 0, faces = 0, seen = 0;
+  bool header = false, counts = false;
+  auto whole = [](std::string_view t) {
+    long long unused;
+    return parse_OBJ_index(t, unused) == 0;
+  };
+  auto number = [](std::string_view t) {
+    double unused;
+    return parse_OBJ_coordinate(t, unused).empty();
+  };
+  while(std::getline(is, line)) {
+    ++line_number;
+    const std::size_t hash = line.find('#');
+    std::vector<std::string_view> tokens =
+      OBJ_tokens(std::string_view(line).substr(0, hash == std::string::npos ? line.size() : hash));
+    if(tokens.empty()) continue;
+    const std::string where = at_line(filename, line_number);
+    if(!header) {
+      const std::string_view h = tokens[0];
+      if(h.size() < 3 || h.substr(h.size() - 3) != "OFF" || h.find_first_of("n4") != std::string_view::npos
+         || (tokens.size() > 1 && tokens[1] == "BINARY"))
+        return; // not the ASCII OFF this checks: CGAL's reader decides
+      header = true;
+      tokens.erase(tokens.begin());
+      if(tokens.empty()) continue;
+    }
+    if(!counts) {
+      for(std::string_view t : tokens)
+        if(!whole(t)) throw IO_error(where + "'" + std::string(t) + "' is not a whole number (the counts)");
+      if(tokens.size() < 2) return; // malformed: CGAL's reader reports it
+      vertices = std::size_t(std::stoull(std::string(tokens[0])));
+      faces = std::size_t(std::stoull(std::string(tokens[1])));
+      counts = true;
+      continue;
+    }
+    if(seen < vertices) {
+      for(std::string_view t : tokens)
+        if(!number(t))
+          throw IO_error(where + "vertex " + std::to_string(seen) + ": '" + std::string(t) + "' is not a number");
+    } else if(seen < vertices + faces) {
+      const std::string face = "face " + std::to_string(seen - vertices);
+      std::size_t n = 0;
+      for(std::size_t k = 0; k < tokens.size(); ++k) {
+        const bool index = k == 0 || k <= n; // the count, then the n vertex indices
+        if(index ? !whole(tokens[k]) : !number(tokens[k]))
+          throw IO_error(where + face + ": '" + std::string(tokens[k]) + "' is not "
+                         + (index ? "a vertex index" : "a number"));
+        if(k == 0) n = std::size_t(std::stoull(std::string(tokens[0])));
+      }
+    } else {
+      return; // past the elements: CGAL's reader decides
+    }
+    ++seen;
+  }
+}
+
+// Reads `filename` (OBJ by our strict reader, OFF checked by check_OFF_tokens() then read by
+// CGAL's reader, PLY by CGAL's) as a polygon soup and
 // checks it: at least one point and one face, indices in range, no repeated vertex in a face,
 // finite coordinates. Faces may be polygons.
 inline Polygon_soup read_checked_polygon_soup(const std::string& filename)
@@ -348,6 +413,8 @@ inline Polygon_soup read_checked_polygon_soup(const std::string& filename)
   if(ext == ".obj") {
     soup = read_OBJ_soup(filename);
   } else {
+    if(ext == ".off")
+      check_OFF_tokens(filename);
     typedef CGAL::Simple_cartesian<double>::Point_3 Point;
     std::vector<Point> points;
     if(!CGAL::IO::read_polygon_soup(filename, points, soup.polygons))
@@ -618,7 +685,8 @@ inline void write_OBJ_frame(std::ostream& os, const Mesh_sequence& seq, std::siz
 /// geometry and any other statement are refused. Every token must be a number of the right kind
 /// as a whole (`10.9` or `9xyz` is no index, `1.0abc` no coordinate), and every error names the
 /// file and the line, `FILE:LINE: message`. OFF and PLY files are read by
-/// `CGAL::IO::read_polygon_soup()`.
+/// `CGAL::IO::read_polygon_soup()`, an ASCII OFF file after a check of its tokens (the counts
+/// and vertex indices whole numbers, every other value wholly a number; `FILE:LINE` errors).
 ///
 /// The soup is then checked: at least one vertex and one face, vertex indices in range (an
 /// index 0 and one that overflows are reported as such), no face repeating a vertex, finite
