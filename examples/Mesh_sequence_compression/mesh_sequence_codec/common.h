@@ -137,18 +137,21 @@ inline MSC::Frame_timing read_cache_from_standard_input(MSC::Mesh_sequence& seq)
 /// The sequence of reference mesh `mesh` whose frames are `frames`: PC2 or MDD caches
 /// (concatenated in order, formats may be mixed), "-" alone (one PC2 or MDD cache read from
 /// standard input), or mesh files (OBJ/OFF/PLY, one per frame), or a folder of mesh files.
-/// `timing`, if given, receives the timing of the caches (cache_timing()).
+/// `mesh` gives the connectivity; mesh files must have its faces. `timing`, if given, receives
+/// the timing of the caches (cache_timing()). With `triangulate` (--triangulate), the polygons
+/// of `mesh` are triangulated, once: every frame gets the same triangles.
 inline MSC::Mesh_sequence load_sequence(const std::string& mesh, const std::vector<std::string>& frames,
-                                        MSC::Frame_timing* timing = nullptr)
+                                        MSC::Frame_timing* timing = nullptr, bool triangulate = false)
 {
   if(frames.empty())
     throw Usage_error("no frames given (--frames)");
+  const auto np = MSC::parameters::triangulate_faces(triangulate);
   MSC::Frame_timing ignored;
   MSC::Frame_timing& t = timing != nullptr ? *timing : ignored;
   t = MSC::Frame_timing();
   if(std::find(frames.begin(), frames.end(), "-") != frames.end()) {
     if(frames.size() != 1) throw Usage_error("--frames -: standard input is read alone, as one PC2 or MDD cache");
-    const MSC::Mesh_sequence reference = MSC::IO::read_mesh_sequence(mesh);
+    const MSC::Mesh_sequence reference = MSC::IO::read_mesh_sequence(mesh, np);
     MSC::Mesh_sequence seq(reference.number_of_vertices(), reference.triangles());
     t = read_cache_from_standard_input(seq);
     return seq;
@@ -156,20 +159,31 @@ inline MSC::Mesh_sequence load_sequence(const std::string& mesh, const std::vect
   bool all_caches = true;
   for(const std::string& f : frames) all_caches = all_caches && (has_extension(f, ".pc2") || has_extension(f, ".mdd"));
   if(all_caches) {
-    MSC::Mesh_sequence seq = MSC::IO::read_mesh_sequence(mesh, frames);
+    MSC::Mesh_sequence seq = MSC::IO::read_mesh_sequence(mesh, frames, np);
     if(timing != nullptr) t = cache_timing(frames);
     return seq;
   }
-  if(frames.size() == 1 && std::filesystem::is_directory(frames.front()))
-    return MSC::IO::read_mesh_frames_in_folder(frames.front());
   std::vector<std::string> files;
   files.push_back(mesh);
-  files.insert(files.end(), frames.begin(), frames.end());
-  MSC::Mesh_sequence seq = MSC::IO::read_mesh_frames(files);
+  if(frames.size() == 1 && std::filesystem::is_directory(frames.front())) {
+    const std::vector<std::string> in_folder = MSC::IO::internal::mesh_files_in_folder(frames.front());
+    files.insert(files.end(), in_folder.begin(), in_folder.end());
+  } else {
+    files.insert(files.end(), frames.begin(), frames.end());
+  }
+  MSC::Mesh_sequence seq = MSC::IO::read_mesh_frames(files, np);
   // The reference mesh gave the connectivity; the frames are the files after it.
   MSC::Mesh_sequence out(seq.number_of_vertices(), seq.triangles());
   for(std::size_t f = 1; f < seq.number_of_frames(); ++f) out.append_frame(seq.frame(f));
   return out;
+}
+
+/// --triangulate, for the commands that read mesh files.
+inline void add_triangulate_flag(CLI::App& app, bool& triangulate)
+{
+  app.add_flag("--triangulate", triangulate,
+               "triangulate the polygons of the mesh files (CGAL::Polygon_mesh_processing::triangulate_faces, "
+               "vertices kept) instead of refusing them; frame files must have the reference's polygons");
 }
 
 /// Writes each item of report_encoding() or report_stream_header() into `out`, named values as
