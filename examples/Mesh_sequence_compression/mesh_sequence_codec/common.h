@@ -179,9 +179,9 @@ inline MSC::Mesh_sequence load_sequence(const std::string& mesh, const std::vect
 }
 
 /// --triangulate, for the commands that read mesh files.
-inline void add_triangulate_flag(CLI::App& app, bool& triangulate)
+inline CLI::Option* add_triangulate_flag(CLI::App& app, bool& triangulate)
 {
-  app.add_flag("--triangulate", triangulate,
+  return app.add_flag("--triangulate", triangulate,
                "triangulate the polygons of the mesh files (CGAL::Polygon_mesh_processing::triangulate_faces, "
                "vertices kept) instead of refusing them; frame files must have the reference's polygons");
 }

@@ -89,7 +89,8 @@ inline int run_encode(int argc, char** argv)
                "leave the connectivity and vertex order out of the stream (a hash of them is kept), for a receiver "
                "that already has the mesh: decode then needs --reference-mesh with that mesh");
   bool triangulate = false;
-  add_triangulate_flag(app, triangulate);
+  // a glTF scene's primitives are triangles already: --triangulate concerns mesh files only
+  add_triangulate_flag(app, triangulate)->excludes(gltf_option);
   app.add_flag("--json", as_json, "print one JSON object");
   return guarded(app, argc, argv, [&]() {
     const bool quality = kg_option->count() > 0 || max_error_option->count() > 0;
