@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The decoder fuzzer (MSC_FUZZ=ON, clang++ only): fuzz_decoder (libFuzzer + ASan + UBSan),
-# make_seed_corpus and its output seed_corpus/ (valid streams of the shipped sample, made at
-# build time, never stored), and a CTest replaying the seeds and the stored regressions.
+# make_seed_corpus and its output seed_corpus/ (valid streams of the shipped sample of every
+# residual coder and encoder mode, made at build time, never stored), and a CTest replaying
+# the seeds and the stored regressions.
 #
 #   cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DMSC_FUZZ=ON
 #   cmake --build build/fuzz --target fuzz_decoder fuzz_seed_corpus
@@ -17,9 +18,18 @@ foreach(flags CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO CMAKE_CXX_F
   string(REPLACE "-DNDEBUG" "" ${flags} "${${flags}}")
 endforeach()
 
-set(msc_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+# The sanitizers of the fuzzer: ASan + UBSan by default; "fuzzer,undefined" or "fuzzer" give
+# a faster binary for long runs (and, with -fprofile-instr-generate -fcoverage-mapping in
+# CMAKE_CXX_FLAGS, one for line coverage of the corpus).
+set(MSC_FUZZ_SANITIZERS "fuzzer,address,undefined" CACHE STRING "-fsanitize= list of the decoder fuzzer")
+set(msc_fuzz_flags -fsanitize=${MSC_FUZZ_SANITIZERS} -fno-omit-frame-pointer -g)
+if(MSC_FUZZ_SANITIZERS MATCHES "undefined")
+  list(APPEND msc_fuzz_flags -fno-sanitize-recover=undefined)
+endif()
 add_executable(fuzz_decoder fuzz_decoder.cpp)
 target_link_libraries(fuzz_decoder PRIVATE CGAL::Mesh_sequence_compression)
+# the seed corpus' meshes, for the streams without connectivity
+target_include_directories(fuzz_decoder PRIVATE ${PROJECT_SOURCE_DIR}/examples/Mesh_sequence_compression)
 target_compile_options(fuzz_decoder PRIVATE ${msc_fuzz_flags})
 target_link_options(fuzz_decoder PRIVATE ${msc_fuzz_flags})
 
@@ -42,3 +52,4 @@ add_custom_target(fuzz_seed_corpus ALL DEPENDS ${MSC_FUZZ_SEED_DIR}/.stamp)
 add_test(NAME fuzz_decoder_replay
          COMMAND fuzz_decoder -rss_limit_mb=2048 -malloc_limit_mb=512 -timeout=30 -runs=0
                  -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/replay- ${MSC_FUZZ_SEED_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
+
