@@ -316,7 +316,9 @@ public:
     check_range(first, last);
     const std::size_t V = number_of_vertices();
     Mesh_sequence_compression::Mesh_sequence out(V, reference().triangles);
-    out.reserve_frames(last - first);
+    // No reservation of last - first frames: nothing has made the header's frame count
+    // plausible yet (a forged one would allocate gigabytes); the output grows with the frames
+    // that decode.
     std::vector<double> frame(3 * V);
     for(std::size_t f = first; f < last; ++f) {
       decode_frames(f, f + 1, frame.data());
