@@ -6,11 +6,15 @@
 #     CTest (the documentation, install and decoder-dependency tests are left to
 #     run_tests.sh: no code of ours runs in them);
 #  2. builds the decoder fuzzer (MSC_FUZZ=ON, clang++ and libFuzzer), writes its seed corpus
-#     (valid streams of the shipped sample), replays the seeds and the stored reproducers,
-#     and fuzzes for MSC_FUZZ_SECONDS seconds (default 60); any finding fails the script and
-#     leaves its reproducer in the fuzz build folder (crash-*, oom-*, timeout-*, leak-*).
+#     (valid streams of the shipped sample, every residual coder and encoder mode), replays
+#     the seeds and the stored reproducers, and fuzzes for MSC_FUZZ_SECONDS seconds (default
+#     60); any finding fails the script and leaves its reproducer in the fuzz build folder
+#     (crash-*, oom-*, timeout-*, leak-*);
+#  3. in the same clang build, decodes the golden streams from several threads sharing one
+#     decoder, and copies of it, under ThreadSanitizer (decode_concurrently_tsan, decoder-only:
+#     seconds to build and run); a data race fails it.
 # Build folders: $MSC_ASAN_BUILD (default build/asan) and $MSC_FUZZ_BUILD (default build/fuzz).
-#   run_sanitized_tests.sh [tests|fuzz]   one step only (default: both)
+#   run_sanitized_tests.sh [tests|fuzz]   one step only (default: both; fuzz includes 3.)
 set -euo pipefail
 step=${1:-all}
 case "$step" in all|tests|fuzz) ;; *) echo "usage: $0 [tests|fuzz]"; exit 2 ;; esac
@@ -50,14 +54,14 @@ fi
 
 # ---- 2. the decoder fuzzer
 clangxx=$(command -v clang++) || { echo "run_sanitized_tests: clang++ is needed for the fuzzer"; exit 1; }
-echo "decoder fuzzer: $clangxx, libFuzzer + ASan + UBSan, in $fuzz_build"
+echo "decoder fuzzer and concurrent decoding: $clangxx, libFuzzer + ASan + UBSan and TSan, in $fuzz_build"
 configure "$fuzz_build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$clangxx" -DMSC_FUZZ=ON \
   -DMSC_BUILD_TESTS=OFF -DMSC_BUILD_EXAMPLES=OFF -DMSC_BUILD_BENCHMARKS=OFF
-cmake --build "$fuzz_build" -j "$jobs" --target fuzz_decoder fuzz_seed_corpus
+cmake --build "$fuzz_build" -j "$jobs" --target fuzz_decoder fuzz_seed_corpus decode_concurrently_tsan
 fuzz_dir="$fuzz_build/test/Mesh_sequence_compression/fuzz"
-# Seeds and stored reproducers first, then fuzzing from them; the corpus grown by the run
-# stays in the build folder (never in the repository).
-ctest --test-dir "$fuzz_build" --output-on-failure -R '^fuzz_decoder_replay$'
+# The concurrent decoding under TSan, the seeds and stored reproducers, then fuzzing from
+# them; the corpus grown by the run stays in the build folder (never in the repository).
+ctest --test-dir "$fuzz_build" --output-on-failure -R '^(decode_concurrently_tsan|fuzz_decoder_replay)$'
 mkdir -p "$fuzz_dir/corpus"
 "$fuzz_dir/fuzz_decoder" -rss_limit_mb=2048 -malloc_limit_mb=512 -timeout=10 -max_total_time="$fuzz_seconds" \
   -print_final_stats=1 -artifact_prefix="$fuzz_dir/" "$fuzz_dir/corpus" "$fuzz_dir/seed_corpus" \

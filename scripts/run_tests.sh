@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the dependencies, builds everything with the tests' checks enabled, and runs the
 # whole test suite through CTest; then the hostile-input checks of run_sanitized_tests.sh: the
-# suite again under AddressSanitizer + UndefinedBehaviorSanitizer, and the decoder fuzzer
-# (seeds, stored reproducers, a one-minute run). MSC_SANITIZED=0 skips the second part.
+# suite again under AddressSanitizer + UndefinedBehaviorSanitizer, the decoder fuzzer
+# (seeds, stored reproducers, a one-minute run) and the concurrent decoding of the golden
+# streams under ThreadSanitizer. MSC_SANITIZED=0 skips the second part.
 # Shared real data is looked up in ../shared/data or $MESH_SEQUENCE_DATA_DIR; its tests are
 # skipped with a message when it is absent.
 set -euo pipefail

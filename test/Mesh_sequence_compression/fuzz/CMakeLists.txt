@@ -53,3 +53,15 @@ add_test(NAME fuzz_decoder_replay
          COMMAND fuzz_decoder -rss_limit_mb=2048 -malloc_limit_mb=512 -timeout=30 -runs=0
                  -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/replay- ${MSC_FUZZ_SEED_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
 
+# ThreadSanitizer: the golden streams decoded from several threads sharing one decoder, and
+# copies of it (decoder_only/decode_concurrently.cpp; decoder-only, so it builds in seconds;
+# test_codec's concurrency case checks the same under TSan only at a cost CI cannot pay).
+set(msc_tsan_flags -fsanitize=thread -fno-omit-frame-pointer -g)
+add_executable(decode_concurrently_tsan ../decoder_only/decode_concurrently.cpp)
+target_link_libraries(decode_concurrently_tsan PRIVATE CGAL::Mesh_sequence_compression)
+target_compile_options(decode_concurrently_tsan PRIVATE ${msc_tsan_flags})
+target_link_options(decode_concurrently_tsan PRIVATE ${msc_tsan_flags})
+add_test(NAME decode_concurrently_tsan
+         COMMAND decode_concurrently_tsan ${CMAKE_CURRENT_SOURCE_DIR}/../golden 4)
+# the first report fails the test
+set_tests_properties(decode_concurrently_tsan PROPERTIES ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1")
