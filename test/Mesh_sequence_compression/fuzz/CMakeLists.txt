@@ -8,6 +8,15 @@
 #   cmake --build build/fuzz --target fuzz_decoder fuzz_seed_corpus
 #   build/fuzz/test/Mesh_sequence_compression/fuzz/fuzz_decoder -rss_limit_mb=2048 -malloc_limit_mb=512 \
 #     -timeout=10 -max_total_time=60 CORPUS_DIR build/fuzz/test/Mesh_sequence_compression/fuzz/seed_corpus
+#
+# A long run, faster without the sanitizers, and the line coverage of its corpus:
+#   cmake ... -B build/fuzz_plain -DMSC_FUZZ_SANITIZERS=fuzzer          (then fuzz as above)
+#   cmake ... -B build/fuzz_cov -DMSC_FUZZ_SANITIZERS=fuzzer \
+#     "-DCMAKE_CXX_FLAGS=-fprofile-instr-generate -fcoverage-mapping" -DCMAKE_EXE_LINKER_FLAGS=-fprofile-instr-generate
+#   LLVM_PROFILE_FILE=corpus.profraw build/fuzz_cov/.../fuzz_decoder -runs=0 CORPUS_DIR
+#   llvm-profdata merge -sparse corpus.profraw -o corpus.profdata
+#   llvm-cov report build/fuzz_cov/.../fuzz_decoder -instr-profile=corpus.profdata \
+#     include/CGAL/Mesh_sequence_decoder.h include/CGAL/Mesh_sequence_compression/internal/*/*.h
 
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "MSC_FUZZ=ON needs clang++ (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
