@@ -7,9 +7,10 @@
 // check and never reach the section decoders. Each decode:
 //  - reads the header twice (from the bytes and from a stream) and every info accessor;
 //  - the encoding target and the connectivity hash;
-//  - a stream without connectivity: refuses to decode first, then is given the connectivity of
-//    the seeds' mesh of its vertex and triangle counts (the shipped sample at level 1 or 2,
-//    one component or two), checked against the hash; a stream with connectivity refuses one;
+//  - a stream without connectivity: refuses to decode first, and wrong triangles (one too
+//    few, one repeating a vertex), then is given the connectivity of the seeds' mesh of its
+//    vertex and triangle counts (the shipped sample at level 1 or 2, one component or two),
+//    checked against the hash; a stream with connectivity refuses one;
 //  - the reference mesh into a Surface_mesh, the key vector;
 //  - a frame range chosen by the input (random access, on a copy of the decoder, before
 //    anything else decoded the residuals), every frame (decode()), every frame again one call
@@ -161,7 +162,16 @@ void decode_all(const std::vector<std::uint8_t>& bytes)
     const Triangles* known = nullptr;
     for(const auto& c : seed_connectivities())
       if(c.first == V && c.second.size() == d.number_of_triangles()) known = &c.second;
-    if(known == nullptr || !accepted([&] { d.set_reference_connectivity(*known); })) return;
+    if(known == nullptr) return;
+    // The receiver's mistakes first: a triangle too few, a triangle repeating a vertex.
+    expect_invalid_input([&] { d.set_reference_connectivity(Triangles(known->begin() + 1, known->end())); },
+                         "set_reference_connectivity() accepted a triangle too few");
+    Triangles bad = *known;
+    bad[0][1] = bad[0][0];
+    expect_invalid_input([&] { d.set_reference_connectivity(bad); },
+                         "set_reference_connectivity() accepted a triangle repeating a vertex");
+    if(d.knows_connectivity()) finding("a refused connectivity is known");
+    if(!accepted([&] { d.set_reference_connectivity(*known); })) return;
     if(!d.knows_connectivity()) finding("the connectivity given is not known");
   }
 
