@@ -16,6 +16,7 @@
 
 #include <CGAL/assertions.h>
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -254,6 +255,8 @@ inline Stream_header read_stream_header(const std::uint8_t* data, std::size_t si
            + std::to_string(h.number_of_vertices) + " vertices can have");
   if(h.reference_bits < 4 || h.reference_bits > 24 || h.side_information_bits < 4 || h.side_information_bits > 24)
     b.fail("quantization bits out of [4, 24]");
+  // the encoder writes a positive rate, or 0 for a quality target: never NaN or infinite
+  if(!std::isfinite(h.target_bpvf) || h.target_bpvf < 0) b.fail("a target rate that is not a finite non-negative number");
   if(h.residual_coder != context_rans_residual_coder && h.residual_coder != lossless_float_residual_coder)
     b.fail("unknown residual coder id " + std::to_string(h.residual_coder) + " (a newer encoder?)");
   if((h.flags & ~known_stream_flags) != 0)
