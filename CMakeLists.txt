@@ -44,7 +44,7 @@ target_link_libraries(Mesh_sequence_compression INTERFACE
 target_compile_features(Mesh_sequence_compression INTERFACE cxx_std_17)
 # The codec is bit-exact whatever its consumer's flags: no product of its prediction and
 # reconstruction paths can be fused into a multiply-add (internal/support/rounded_arithmetic.h;
-# the test decoder_under_consumer_flags builds the decoder with GCC and Clang at -O0, -O3 and
+# the test decoder_under_consumer_flags builds the decoder with GCC and Clang at -O0 and at
 # -O3 -ffp-contract=fast -march=native), so the target imposes no option on its consumers.
 # The package's own programs are built without contraction all the same: the encoder's other
 # floating-point decisions (segmentation, rate control) then round alike on every machine, which

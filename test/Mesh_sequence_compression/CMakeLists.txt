@@ -70,10 +70,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
                    "-DINCLUDES=$<JOIN:$<TARGET_PROPERTY:msc_decoder_only_probe,INCLUDE_DIRECTORIES>,|>"
                    "-DDEFINITIONS=$<JOIN:$<TARGET_PROPERTY:msc_decoder_only_probe,COMPILE_DEFINITIONS>,|>"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/decoder_only/check_decoder_dependencies.cmake)
-  # The decoder as consumers compile it: GCC and Clang (those found), -O0, -O3 and -O3
+  # The decoder as consumers compile it: GCC and Clang (those found), -O0 and -O3
   # -ffp-contract=fast -march=native, without the package's -ffp-contract=off; the same bits
   # every time (contraction probes, golden streams' digests, the lossless round trip of a
-  # sample the tool encodes). About a minute: 6 small builds.
+  # sample the tool encodes). About 45 s of CPU: 4 small builds.
   find_program(MSC_GXX NAMES g++)
   find_program(MSC_CLANGXX NAMES clang++)
   set(msc_sample_round_trip "")

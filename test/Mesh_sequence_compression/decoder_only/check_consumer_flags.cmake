@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The decoder gives the same bits whatever the consumer compiles it with. consumer_build.cpp is
-# compiled with every compiler of COMPILERS at -O0, -O3 and -O3 -ffp-contract=fast
-# -march=native (GNU mode, where GCC fuses multiply-adds by default; without the package's own
-# -ffp-contract=off, which a consumer may not pass or may override), and each build
+# compiled with every compiler of COMPILERS at -O0 and at -O3 -ffp-contract=fast -march=native
+# (GNU mode, where GCC fuses multiply-adds by default; without the -ffp-contract=off of the
+# package's own builds, whose -O3 decoder cli_golden checks against the same digests), and each
+# build
 #  1. passes the contraction probes (consumer_build --probes), and
 #  2. decodes every golden stream that carries its connectivity to the PC2 whose SHA-256 is
 #     recorded in golden/decoded_sha256.txt (the streams were written by the Release encoder:
@@ -19,7 +20,7 @@ string(REPLACE "|" ";" compilers "${COMPILERS}")
 include("${CMAKE_CURRENT_LIST_DIR}/compile_arguments.cmake")
 msc_compile_arguments(package_args)
 set(common -std=gnu++17 -pthread ${package_args})
-set(configurations "-O0" "-O3" "-O3 -ffp-contract=fast -march=native")
+set(configurations "-O0" "-O3 -ffp-contract=fast -march=native")
 
 file(STRINGS "${GOLDEN_DIR}/decoded_sha256.txt" digest_lines)
 file(REMOVE_RECURSE "${WORK_DIR}")
