@@ -870,10 +870,10 @@ elseif(STEP STREQUAL "mesh_input")
   run_tool(1 out "${TOOL}" stats --mesh "${grid}" --frames "${WORK_DIR}/frames" --triangulate)
   expect_match("${out}" "frame2\\.obj:128: connectivity differs from the reference [^ ]*grid\\.obj at face 5: \\(6, 17, 16, 5\\) instead of \\(5, 6, 17, 16\\)")
   run_tool(0 out "${TOOL}" spectrum --mesh "${grid}" --triangulate --eigenpairs 4 --json)
+  expect_match("${out}" "\"vertices\": 121")
   # glTF primitives are triangles: --triangulate with --gltf is a usage error, not ignored
   run_tool(2 out "${TOOL}" encode --gltf "${WORK_DIR}/scene.glb" --triangulate --bpvf 4 -o "${WORK_DIR}/s.msc")
   expect_match("${out}" "--triangulate excludes --gltf|--gltf excludes --triangulate")
-  expect_match("${out}" "\"vertices\": 121")
 
   # segment -o - writes the PLY to standard output, the summary to standard error
   execute_process(COMMAND "${TOOL}" segment --mesh "${grid}" --triangulate --clusters 2 -o -
