@@ -15,11 +15,10 @@
 //                                    SHA-256 the script compares with golden/decoded_sha256.txt
 
 #include <CGAL/Mesh_sequence_decoder.h>
+#include <CGAL/Mesh_sequence_compression/IO/PC2.h>
 
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -177,39 +176,14 @@ int decode_to_pc2(const char* in_name, const char* out_name)
     return 1;
   }
   const CGAL::Mesh_sequence_decoder decoder(in);
-  const std::size_t V = decoder.number_of_vertices(), F = decoder.number_of_frames();
-  std::vector<double> xyz(3 * V * F);
-  decoder.decode_frames(0, F, xyz.data());
-  // little-endian PC2, as the tool's decode writes it: the stream's timing, MDD times as a
-  // start frame and sample rate at the default frame rate (the tool's --fps default)
+  // the stream's timing, MDD times as a start frame and sample rate at the default frame rate
+  // (the tool's --fps default), written by the package's PC2 writer, as the tool's decode does
   const CGAL::Mesh_sequence_compression::Frame_timing timing = decoder.frame_timing();
   std::pair<float, float> start_and_rate(timing.start_frame(), timing.sample_rate());
   if(timing.has_frame_times())
     start_and_rate =
       timing.start_frame_and_sample_rate(CGAL::Mesh_sequence_compression::Frame_timing::default_frames_per_second);
-  std::vector<std::uint8_t> bytes;
-  auto u32 = [&](std::uint32_t v) {
-    for(int i = 0; i < 4; ++i) bytes.push_back(std::uint8_t(v >> (8 * i)));
-  };
-  auto f32 = [&](float x) {
-    std::uint32_t b;
-    std::memcpy(&b, &x, 4);
-    u32(b);
-  };
-  const char magic[12] = {'P', 'O', 'I', 'N', 'T', 'C', 'A', 'C', 'H', 'E', '2', '\0'};
-  bytes.insert(bytes.end(), magic, magic + 12);
-  u32(1);
-  u32(std::uint32_t(V));
-  f32(start_and_rate.first);
-  f32(start_and_rate.second);
-  u32(std::uint32_t(F));
-  for(double x : xyz) f32(static_cast<float>(x));
-  std::ofstream out(out_name, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-  if(!out) {
-    std::cerr << "consumer_build: cannot write " << out_name << "\n";
-    return 1;
-  }
+  CGAL::Mesh_sequence_compression::IO::write_PC2(out_name, decoder.decode(), start_and_rate.first, start_and_rate.second);
   return 0;
 }
 
