@@ -15,8 +15,9 @@
 // "decode()", the whole sequence into a new Mesh_sequence (which adds the first touch of
 // 24 bytes per vertex-frame of fresh memory, costly on virtual machines; best of 3).
 // Side information (reference mesh, key vector, weights) is decoded once before timing;
-// transforms and residuals are timed (a fresh decoder each run). With --rmse, the per-frame
-// RMSE too. With --paper-scheme, each rate is coded a second time with trajectory_basis(false)
+// transforms and residuals are timed (a fresh decoder each run); then the streaming decode on
+// two threads sharing one decoder (each half of the frames), with its ratio to one thread.
+// With --rmse, the per-frame RMSE too. With --paper-scheme, each rate is coded a second time with trajectory_basis(false)
 // (the paper's scheme), in the same run; with --paper-scheme-only, only so (the paper's Fig. 4).
 
 #include "sample_sequence.h"
@@ -37,6 +38,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace MSC = CGAL::Mesh_sequence_compression;
@@ -105,6 +107,31 @@ void run(const std::string& name, const Surface_mesh& sm, const MSC::Mesh_sequen
       for(std::size_t f = 0; f < F; ++f) decoder.decode_frames(f, f + 1, buffer.data());
       stream_seconds = std::min(stream_seconds, seconds_since(t0));
     }
+    // The same on two threads sharing one decoder, each decoding half of the frames in order
+    // into its own buffer (the decoder takes concurrent calls); and the first coded frame
+    // alone, on a fresh decoder: it decodes the residual basis of its group, which the
+    // frames of the group share, a part that the two threads cannot split.
+    double two_thread_seconds = 1e300, first_frame_seconds = 1e300;
+    for(int run = 0; run < 5; ++run) {
+      CGAL::Mesh_sequence_decoder decoder(to_bytes(bytes));
+      decoder.decode_frames(0, 1);
+      const auto t0 = std::chrono::steady_clock::now();
+      std::vector<std::thread> threads;
+      for(std::size_t i = 0; i < 2; ++i)
+        threads.emplace_back([&, i] {
+          std::vector<double> own(3 * V);
+          for(std::size_t f = F * i / 2; f < F * (i + 1) / 2; ++f) decoder.decode_frames(f, f + 1, own.data());
+        });
+      for(std::thread& t : threads) t.join();
+      two_thread_seconds = std::min(two_thread_seconds, seconds_since(t0));
+      if(F > 1) {
+        CGAL::Mesh_sequence_decoder fresh(to_bytes(bytes));
+        fresh.decode_frames(0, 1);
+        const auto t1 = std::chrono::steady_clock::now();
+        fresh.decode_frames(1, 2, buffer.data());
+        first_frame_seconds = std::min(first_frame_seconds, seconds_since(t1));
+      }
+    }
     for(int run = 0; run < 3; ++run) {
       CGAL::Mesh_sequence_decoder decoder(to_bytes(bytes));
       decoder.decode_frames(0, 1);
@@ -146,6 +173,11 @@ void run(const std::string& name, const Surface_mesh& sm, const MSC::Mesh_sequen
               << double(V) * double(F) / decode_seconds / 1e6 << " M vertex-frames/s (of which filling "
               << double(3 * V * F * sizeof(double)) / 1048576.0 << " MiB of fresh memory, no decoding, alone takes "
               << fill_seconds << " s)" << std::endl;
+    std::cout << "  decode streaming on 2 threads " << two_thread_seconds << " s: "
+              << double(V) * double(F) / two_thread_seconds / 1e6 << " M vertex-frames/s, "
+              << stream_seconds / two_thread_seconds << " x one thread; first coded frame on a fresh decoder "
+              << first_frame_seconds << " s (" << 100 * first_frame_seconds / stream_seconds
+              << " % of the one-thread time)" << std::endl;
     if(per_frame) {
       std::cout << "  rmse per frame:";
       for(double x : rmse) std::cout << " " << x;

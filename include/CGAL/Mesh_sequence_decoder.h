@@ -58,8 +58,10 @@ namespace CGAL {
 /// decoder allocates nothing from a count before the stream's size has made it plausible.
 /// The const member functions of one decoder may be called from several threads at once: the
 /// sections decoded on first use are loaded under a lock, and each call decodes its frames in
-/// buffers of its own (the residual chunk a call last decoded is kept for the next call, so
-/// decoding frame after frame from one thread costs the same as decoding a range). A copy of a
+/// buffers of its own. What a call computed for the frames after its last (its residual chunk,
+/// the residual basis's contributions to the next few frames of the group) is kept for the call
+/// that continues it, so decoding frame after frame, from one thread or from each of several,
+/// costs the same as decoding a range. A copy of a
 /// decoder shares the (immutable) stream bytes and nothing else: it decodes its sections again.
 ///
 /// \sa `Mesh_sequence_encoder`
@@ -351,13 +353,13 @@ public:
   void decode_frames(std::size_t first, std::size_t last, double* xyz) const
   {
     check_range(first, last);
-    Cache_lease lease(*state_);
+    Cache_lease lease(*state_, first);
     Frame_cache& cache = lease.cache();
     try {
       if(lossless()) decode_lossless_frames(first, last, xyz, cache);
       else decode_lossy_frames(first, last, xyz, cache);
     } catch(...) {
-      cache.forget();
+      cache.forget_all();
       throw;
     }
   }
@@ -373,14 +375,25 @@ private:
   typedef Mesh_sequence_compression::internal::Basis_group Basis_group;
   typedef Mesh_sequence_compression::internal::Principal_axes Principal_axes;
 
-  // What one call decodes into: the prediction buffer and the residual chunk last decoded.
+  // What one call decodes into: the prediction buffer, the residual chunk last decoded, and the
+  // residual basis's contributions to the next frames of a group, computed together (up to 4
+  // frames for one read of the coefficients) when frames are decoded in order.
   struct Frame_cache
   {
     std::vector<double> prediction;
     std::vector<std::int32_t> chunk_values;
     std::unique_ptr<Lossless_chunk_decoder> lossless_chunk;
     std::size_t chunk = std::size_t(-1);
+    std::vector<double> basis_ahead;
+    std::size_t ahead_group = std::size_t(-1), ahead_first = 0, ahead_count = 0;
+    std::size_t next_frame = std::size_t(-1); // the frame after the last one decoded
     void forget() { lossless_chunk.reset(); chunk = std::size_t(-1); }
+    void forget_all()
+    {
+      forget();
+      ahead_group = std::size_t(-1);
+      next_frame = std::size_t(-1);
+    }
   };
 
   // The sections decoded on first use, and a frame cache for the next call; `mutex` guards
@@ -397,25 +410,36 @@ private:
     std::unique_ptr<const Residual_tables> residual_tables;
     std::unique_ptr<const Basis_index> basis_index;
     std::vector<std::unique_ptr<const Basis_group> > basis_groups; // by group, decoded on first use
+    std::unique_ptr<std::once_flag[]> basis_group_once;            // by group: its decoding
     std::unique_ptr<const Principal_axes> axes;
-    std::unique_ptr<Frame_cache> spare_cache;
+    std::vector<std::unique_ptr<Frame_cache> > spare_caches; // of the calls that ended
   };
 
-  // A call's frame cache: the decoder's spare one if no other call holds it, else a new one;
-  // handed back when the call ends.
+  // A call's frame cache: a spare one of an earlier call (the one that decoded the frame before
+  // `first`, if any: it holds what the next frames reuse), else a new one; handed back when
+  // the call ends. Up to `max_spare_caches` are kept, one per thread that decodes at once.
+  static constexpr std::size_t max_spare_caches = 16;
   class Cache_lease
   {
   public:
-    explicit Cache_lease(State& s) : state_(s)
+    Cache_lease(State& s, std::size_t first) : state_(s)
     {
       std::lock_guard<std::mutex> lock(state_.mutex);
-      cache_ = std::move(state_.spare_cache);
-      if(!cache_) cache_.reset(new Frame_cache);
+      std::vector<std::unique_ptr<Frame_cache> >& spare = state_.spare_caches;
+      if(!spare.empty()) {
+        std::size_t i = spare.size() - 1;
+        for(std::size_t j = 0; j < spare.size(); ++j)
+          if(spare[j]->next_frame == first) i = j;
+        cache_ = std::move(spare[i]);
+        spare.erase(spare.begin() + std::ptrdiff_t(i));
+      } else {
+        cache_.reset(new Frame_cache);
+      }
     }
     ~Cache_lease()
     {
       std::lock_guard<std::mutex> lock(state_.mutex);
-      if(!state_.spare_cache) state_.spare_cache = std::move(cache_);
+      if(state_.spare_caches.size() < max_spare_caches) state_.spare_caches.push_back(std::move(cache_));
     }
     Cache_lease(const Cache_lease&) = delete;
     Cache_lease& operator=(const Cache_lease&) = delete;
@@ -507,16 +531,38 @@ private:
         cache.chunk = c;
       }
       predict(f, cache.prediction.data());
-      if(basis_frames > 0) {
-        const std::size_t g = (f - 1) / basis_frames;
-        Mesh_sequence_compression::internal::add_basis_contribution(basis_group(g), f - 1 - g * basis_frames, V,
-                                                                    cache.prediction.data());
-      }
+      if(basis_frames > 0) add_basis(f, last, cache);
+      cache.next_frame = f + 1;
       Mesh_sequence_compression::internal::reconstruct_frame(cache.prediction.data(),
                                                              cache.chunk_values.data() + 3 * V * (f - 1 - f0), ix.step,
                                                              V, out);
       if(axes != nullptr) axes->to_input_axes(out, V);
     }
+  }
+
+  // Adds the residual basis's contribution to frame f >= 1 to cache.prediction. The
+  // contributions of the following frames of the group are computed with it (up to 4 in all)
+  // when the call asks for them or when the caller decodes frame after frame.
+  void add_basis(std::size_t f, std::size_t last, Frame_cache& cache) const
+  {
+    namespace MSCI = Mesh_sequence_compression::internal;
+    const std::size_t V = number_of_vertices(), n = basis_index().group_frames;
+    const std::size_t g = (f - 1) / n, t = f - 1 - g * n;
+    const Basis_group& group = basis_group(g);
+    if(group.components == 0) return;
+    if(!(cache.ahead_group == g && cache.ahead_first <= t && t < cache.ahead_first + cache.ahead_count)) {
+      const std::size_t wanted = cache.next_frame == f ? std::size_t(4) : last - f;
+      const std::size_t m = (std::min)({wanted, std::size_t(4), (std::min)(group.frames, number_of_frames() - 1 - g * n) - t});
+      cache.basis_ahead.resize(3 * V * m);
+      cache.ahead_group = std::size_t(-1); // until computed
+      MSCI::basis_contributions(group, t, m, V, cache.basis_ahead.data());
+      cache.ahead_group = g;
+      cache.ahead_first = t;
+      cache.ahead_count = m;
+    }
+    const double* c = cache.basis_ahead.data() + 3 * V * (t - cache.ahead_first);
+    double* p = cache.prediction.data();
+    for(std::size_t i = 0; i < 3 * V; ++i) p[i] += c[i];
   }
 
   // The motion prediction of frame f (frame 0: the reference frame's positions).
@@ -635,15 +681,32 @@ private:
   const Basis_group& basis_group(std::size_t g) const
   {
     namespace MSCI = Mesh_sequence_compression::internal;
-    std::lock_guard<std::mutex> lock(state_->mutex);
-    const Basis_index& ix = basis_index_locked();
-    if(state_->basis_groups.size() != ix.groups.number_of_chunks()) state_->basis_groups.resize(ix.groups.number_of_chunks());
-    if(!state_->basis_groups[g]) {
-      ix.groups.check(g);
-      const MSCI::Basis_group_levels q = MSCI::decode_basis_group(ix.groups.data[g], ix.groups.size[g], adjacency_locked(),
-                                                                  ix.frames_of(g, number_of_frames() - 1));
-      state_->basis_groups[g].reset(new Basis_group(MSCI::dequantize_basis_group(q, number_of_vertices())));
+    const Basis_index* ix = nullptr;
+    const Vertex_adjacency* adjacency = nullptr;
+    std::once_flag* once = nullptr;
+    {
+      std::lock_guard<std::mutex> lock(state_->mutex);
+      ix = &basis_index_locked();
+      if(state_->basis_groups.size() != ix->groups.number_of_chunks()) {
+        state_->basis_groups.resize(ix->groups.number_of_chunks());
+        state_->basis_group_once.reset(new std::once_flag[ix->groups.number_of_chunks()]);
+      }
+      if(state_->basis_groups[g]) return *state_->basis_groups[g];
+      adjacency = &adjacency_locked();
+      once = &state_->basis_group_once[g];
     }
+    // Decoded without the lock, so that the calls that need something else go on meanwhile
+    // (the index and the adjacency never change once loaded); the calls that need this group
+    // wait for it. If decoding throws, the next call tries again.
+    std::call_once(*once, [&] {
+      ix->groups.check(g);
+      const MSCI::Basis_group_levels q =
+        MSCI::decode_basis_group(ix->groups.data[g], ix->groups.size[g], *adjacency, ix->frames_of(g, number_of_frames() - 1));
+      std::unique_ptr<const Basis_group> group(new Basis_group(MSCI::dequantize_basis_group(q, number_of_vertices())));
+      std::lock_guard<std::mutex> lock(state_->mutex);
+      state_->basis_groups[g] = std::move(group);
+    });
+    std::lock_guard<std::mutex> lock(state_->mutex);
     return *state_->basis_groups[g];
   }
 

@@ -133,7 +133,7 @@ public:
         Eigen::MatrixXd C(static_cast<Eigen::Index>(V_), static_cast<Eigen::Index>(k));
         Eigen::MatrixXd B(static_cast<Eigen::Index>(3 * n), static_cast<Eigen::Index>(k));
         for(std::size_t v = 0; v < V_; ++v)
-          for(std::size_t j = 0; j < k; ++j) C(Eigen::Index(v), Eigen::Index(j)) = g.coefficients[v * k + j];
+          for(std::size_t j = 0; j < k; ++j) C(Eigen::Index(v), Eigen::Index(j)) = g.coefficient(v, j);
         for(std::size_t t = 0; t < n; ++t)
           for(std::size_t a = 0; a < 3; ++a)
             for(std::size_t j = 0; j < k; ++j) B(Eigen::Index(a * n + t), Eigen::Index(j)) = g.rows[(t * 3 + a) * k + j];

@@ -53,9 +53,13 @@ inline void neighbour_classes(const Vertex_adjacency& adj, const std::uint8_t* m
     sum[1] += m[1];
     sum[2] += m[2];
   }
+  // 0 without neighbour, else 1 (s = 0), 2 (2 s <= count), 3 (2 s <= 3 count), 4 (s <= 4 count)
+  // or 5, summed from comparisons rather than branched on: the classes follow the data, which
+  // a branch predictor cannot guess
   for(int a = 0; a < 3; ++a) {
     const unsigned s = sum[a];
-    nc[a] = count == 0 ? 0u : s == 0 ? 1u : 2 * s <= count ? 2u : 2 * s <= 3 * count ? 3u : s <= 4 * count ? 4u : 5u;
+    const unsigned c = 1u + unsigned(s > 0) + unsigned(2 * s > count) + unsigned(2 * s > 3 * count) + unsigned(s > 4 * count);
+    nc[a] = count == 0 ? 0u : c;
   }
 }
 

@@ -23,6 +23,8 @@
 #include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
 #include <CGAL/Mesh_sequence_compression/internal/support/rounded_arithmetic.h>
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -50,12 +52,17 @@ struct Basis_group_levels
 };
 
 /// A group's basis, dequantized, laid out for the decoder: for frame t of the group and axis
-/// a, the k entries b_j(a, t) are contiguous, as are the k coefficients of a vertex.
+/// a, the k entries b_j(a, t) are contiguous; the coefficients go by pairs of vertices, the
+/// two vertices' coefficient j side by side (so that add_basis_contribution() computes two
+/// vertices with one vector operation), the last pair padded with zeros when V is odd.
 struct Basis_group
 {
   std::size_t frames = 0, components = 0;
   std::vector<double> rows;         // n x 3 x k
-  std::vector<double> coefficients; // V x k
+  std::vector<double> paired_rows;  // the same, each entry twice (a vector of the pair's factor)
+  std::vector<double> coefficients; // ceil(V / 2) x k x 2
+
+  double coefficient(std::size_t v, std::size_t j) const { return coefficients[(v / 2) * 2 * components + 2 * j + v % 2]; }
 };
 
 inline Basis_group dequantize_basis_group(const Basis_group_levels& q, std::size_t V)
@@ -70,31 +77,99 @@ inline Basis_group dequantize_basis_group(const Basis_group_levels& q, std::size
     for(std::size_t a = 0; a < 3; ++a)
       for(std::size_t t = 0; t < n; ++t) g.rows[(t * 3 + a) * k + j] = rounded_product(double(q.basis[(j * 3 + a) * n + t]), unit);
   }
-  g.coefficients.resize(V * k);
-  for(std::size_t i = 0; i < V * k; ++i) g.coefficients[i] = rounded_product(double(q.coefficients[i]), q.step);
+  g.paired_rows.resize(2 * g.rows.size());
+  for(std::size_t i = 0; i < g.rows.size(); ++i) g.paired_rows[2 * i] = g.paired_rows[2 * i + 1] = g.rows[i];
+  g.coefficients.assign((V + 1) / 2 * 2 * k, 0.0);
+  for(std::size_t v = 0; v < V; ++v)
+    for(std::size_t j = 0; j < k; ++j)
+      g.coefficients[(v / 2) * 2 * k + 2 * j + v % 2] = rounded_product(double(q.coefficients[v * k + j]), q.step);
   return g;
 }
 
+// The contributions of group `g` to the M frames t, ..., t + M - 1 of the group: per vertex
+// and axis, the sum over j in increasing order of the rounded products c_j b_j(a, t + i),
+// starting from zero, stored into (Add: added to) out[i] (3 V values each). Two vertices
+// and M frames are computed together, so that each coefficient is read once for M frames
+// (the coefficients, V k doubles, are what limits the speed) and the sums are independent
+// chains; the order of each sum is unchanged, hence so are its doubles.
+template <std::size_t M, bool Add>
+void basis_contributions(const Basis_group& g, std::size_t t, std::size_t V, double* const* out)
+{
+  static_assert(M >= 1 && M <= 4, "at most 4 frames at once (the sums stay in registers)");
+  const std::size_t k = g.components;
+  for(std::size_t v = 0; v < V; v += 2) {
+    const double* c = g.coefficients.data() + v * k; // the pair (v, v + 1)
+    double s[M][6];
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__aarch64__))
+    typedef double Pair __attribute__((vector_size(16)));
+    Pair sum[M][3];
+    for(std::size_t i = 0; i < M; ++i)
+      for(std::size_t a = 0; a < 3; ++a) sum[i][a] = Pair{0, 0};
+    const double* pb[M];
+    for(std::size_t i = 0; i < M; ++i) pb[i] = g.paired_rows.data() + 2 * (t + i) * 3 * k;
+    for(std::size_t j = 0; j < k; ++j) {
+      Pair cj;
+      __builtin_memcpy(&cj, c + 2 * j, sizeof cj);
+      for(std::size_t i = 0; i < M; ++i)
+        for(std::size_t a = 0; a < 3; ++a) {
+          Pair bj;
+          __builtin_memcpy(&bj, pb[i] + 2 * (a * k + j), sizeof bj);
+          Pair p = cj * bj;
+          // rounded before the sum, as rounded_product(): no multiply-add contraction
+#  if defined(__x86_64__)
+          __asm__("" : "+x"(p));
+#  else
+          __asm__("" : "+w"(p));
+#  endif
+          sum[i][a] += p;
+        }
+    }
+    for(std::size_t i = 0; i < M; ++i)
+      for(std::size_t a = 0; a < 3; ++a) s[i][a] = sum[i][a][0], s[i][3 + a] = sum[i][a][1];
+#else
+    const double* b[M];
+    for(std::size_t i = 0; i < M; ++i) b[i] = g.rows.data() + (t + i) * 3 * k; // x, then y, then z
+    for(std::size_t i = 0; i < M; ++i)
+      for(std::size_t a = 0; a < 6; ++a) s[i][a] = 0;
+    for(std::size_t j = 0; j < k; ++j)
+      for(std::size_t i = 0; i < M; ++i)
+        for(std::size_t a = 0; a < 3; ++a) {
+          s[i][a] += rounded_product(c[2 * j], b[i][a * k + j]);
+          s[i][3 + a] += rounded_product(c[2 * j + 1], b[i][a * k + j]);
+        }
+#endif
+    const std::size_t n = 3 * (std::min)(V - v, std::size_t(2));
+    for(std::size_t i = 0; i < M; ++i)
+      for(std::size_t a = 0; a < n; ++a) {
+        if(Add) out[i][3 * v + a] += s[i][a];
+        else out[i][3 * v + a] = s[i][a];
+      }
+  }
+}
+
 /// Adds the contribution of group `g` to frame `t` of the group (`xyz`: 3 V values). The
-/// encoder and the decoder both call this, so both compute the same doubles.
+/// encoder and the decoder both compute the contributions with basis_contributions(), so both
+/// get the same doubles.
 inline void add_basis_contribution(const Basis_group& g, std::size_t t, std::size_t V, double* xyz)
 {
-  const std::size_t k = g.components;
-  if(k == 0) return;
-  const double* bx = g.rows.data() + t * 3 * k;
-  const double* by = bx + k;
-  const double* bz = by + k;
-  for(std::size_t v = 0; v < V; ++v) {
-    const double* c = g.coefficients.data() + v * k;
-    double x = 0, y = 0, z = 0;
-    for(std::size_t j = 0; j < k; ++j) {
-      x += rounded_product(c[j], bx[j]);
-      y += rounded_product(c[j], by[j]);
-      z += rounded_product(c[j], bz[j]);
-    }
-    xyz[3 * v] += x;
-    xyz[3 * v + 1] += y;
-    xyz[3 * v + 2] += z;
+  if(g.components == 0) return;
+  double* const out[1] = {xyz};
+  basis_contributions<1, true>(g, t, V, out);
+}
+
+/// The contributions of group `g` to its frames t, ..., t + m - 1 (1 <= m <= 4), written to
+/// `out` (3 V values per frame, frame after frame), for a group with components: adding them to a prediction gives the
+/// doubles of add_basis_contribution(), which they compute faster by reading the coefficients
+/// once for the m frames.
+inline void basis_contributions(const Basis_group& g, std::size_t t, std::size_t m, std::size_t V, double* out)
+{
+  CGAL_precondition(g.components > 0 && m >= 1 && m <= 4 && t + m <= g.frames);
+  double* const frames[4] = {out, out + 3 * V, out + 6 * V, out + 9 * V};
+  switch(m) {
+  case 1: basis_contributions<1, false>(g, t, V, frames); break;
+  case 2: basis_contributions<2, false>(g, t, V, frames); break;
+  case 3: basis_contributions<3, false>(g, t, V, frames); break;
+  default: basis_contributions<4, false>(g, t, V, frames); break;
   }
 }
 
