@@ -302,6 +302,50 @@ MSC_TEST_CASE("pc2/round_trip_bit_exact")
   MSC_CHECK(std::signbit(back.coordinates()[1]) && back.coordinates()[1] == 0.0); // -0 kept
 }
 
+MSC_TEST_CASE("pc2_mdd/write_from_a_frame_source")
+{
+  // A frame at a time from a source: the same bytes as from the sequence, the source called
+  // once per frame in order; a source that throws leaves the previous file and no temporary.
+  const std::size_t V = 3, F = 4;
+  std::vector<std::vector<double> > frames(F, std::vector<double>(3 * V));
+  for(std::size_t f = 0; f < F; ++f)
+    for(std::size_t i = 0; i < 3 * V; ++i) frames[f][i] = double(simple_value(int(f), int(i / 3), int(i % 3)));
+  const Mesh_sequence seq = points_only(V, frames);
+  const Temp_dir scratch; const fs::path& dir = scratch.path;
+  std::vector<double> buffer(3 * V);
+  std::vector<std::size_t> asked;
+  auto source = [&](std::size_t f) {
+    asked.push_back(f);
+    std::copy(frames[f].begin(), frames[f].end(), buffer.begin());
+    return static_cast<const double*>(buffer.data());
+  };
+  MSC::IO::write_PC2((dir / "a.pc2").string(), seq, 2.f, 0.5f);
+  MSC::IO::write_PC2((dir / "b.pc2").string(), V, F, source, 2.f, 0.5f);
+  MSC_CHECK(read_bytes(dir / "a.pc2") == read_bytes(dir / "b.pc2"));
+  MSC_CHECK((asked == std::vector<std::size_t>{0, 1, 2, 3}));
+  const std::vector<float> times = {0.f, 0.25f, 0.5f, 1.f};
+  MSC::IO::write_MDD((dir / "a.mdd").string(), seq, times);
+  MSC::IO::write_MDD((dir / "b.mdd").string(), V, F, source, times);
+  MSC_CHECK(read_bytes(dir / "a.mdd") == read_bytes(dir / "b.mdd"));
+
+  auto failing = [&](std::size_t f) -> const double* {
+    if(f == 2) throw MSC::Corrupted_stream_error("frame 2 is corrupted");
+    return frames[f].data();
+  };
+  const std::string before = read_bytes(dir / "b.pc2");
+  MSC_CHECK_THROWS(MSC::IO::write_PC2((dir / "b.pc2").string(), V, F, failing), MSC::Corrupted_stream_error,
+                   "frame 2 is corrupted");
+  MSC_CHECK_THROWS(MSC::IO::write_MDD((dir / "b.mdd").string(), V, F, failing, times), MSC::Corrupted_stream_error,
+                   "frame 2 is corrupted");
+  MSC_CHECK(read_bytes(dir / "b.pc2") == before);
+  MSC_CHECK(read_bytes(dir / "b.mdd") == read_bytes(dir / "a.mdd"));
+  MSC_CHECK(count_files(dir) == 4); // no temporary left behind
+  MSC_CHECK_THROWS(MSC::IO::write_PC2((dir / "c.pc2").string(), V, 0, source), Invalid_input_error, "at least one");
+  MSC_CHECK_THROWS(MSC::IO::write_MDD((dir / "c.mdd").string(), V, F, source, std::vector<float>(3, 0.f)),
+                   Invalid_input_error, "3 frame times given for 4 frames");
+  MSC_CHECK(count_files(dir) == 4);
+}
+
 MSC_TEST_CASE("pc2/write_rounds_to_nearest_float")
 {
   const std::vector<double> frame = {0.1, 1.0 / 3.0, -2.0 / 3.0, 1e-40, 16777217.0, 3.4028235e38};

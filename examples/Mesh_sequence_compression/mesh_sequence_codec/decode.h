@@ -150,25 +150,34 @@ inline int run_decode(int argc, char** argv)
       throw MSC::Corrupted_stream_error(input + ": " + e.what());
     }
     check_output_timing(output, format, output_options);
-    MSC::Mesh_sequence seq;
+    const std::size_t V = decoder.number_of_vertices(), frames = end - first;
+    double decode_seconds = 0;
     try {
-      seq = decoder.decode_frames(first, end);
+      if(is_streamed_output(output, output_options)) {
+        // PC2 and MDD: each frame decoded into one buffer and written, in memory proportional to V
+        std::vector<double> frame(3 * V);
+        write_frames(output, V, frames, [&](std::size_t f) {
+          const Stopwatch decoding;
+          decoder.decode_frames(first + f, first + f + 1, frame.data());
+          decode_seconds += decoding.seconds();
+          return static_cast<const double*>(frame.data());
+        }, output_options);
+      } else {
+        const MSC::Mesh_sequence seq = decoder.decode_frames(first, end);
+        decode_seconds = clock.seconds();
+        write_sequence(output, seq, output_options);
+      }
+      if(!mesh_out.empty())
+        MSC::IO::write_OBJ(is_standard_stream(mesh_out) ? std::string("/dev/stdout") : mesh_out, decoder.decode_frames(0, 1), 0);
     } catch(const MSC::Corrupted_stream_error& e) {
       throw MSC::Corrupted_stream_error(input + ": " + e.what());
-    }
-    const double decode_seconds = clock.seconds();
-    write_sequence(output, seq, output_options);
-    if(!mesh_out.empty()) {
-      MSC::Mesh_sequence reference = first == 0 ? MSC::Mesh_sequence() : decoder.decode_frames(0, 1);
-      MSC::IO::write_OBJ(is_standard_stream(mesh_out) ? std::string("/dev/stdout") : mesh_out,
-                         first == 0 ? seq : reference, 0);
     }
     json out;
     out["input"] = input;
     out["output"] = output;
     out["format"] = format;
-    out["vertices"] = seq.number_of_vertices();
-    out["frames"] = seq.number_of_frames();
+    out["vertices"] = V;
+    out["frames"] = frames;
     out["first_frame"] = first;
     out["last_frame"] = end - 1;
     out["lossless"] = decoder.lossless();
@@ -180,8 +189,8 @@ inline int run_decode(int argc, char** argv)
     out["seconds"] = clock.seconds();
     if(as_json) summary << out.dump() << std::endl;
     else if(!quiet)
-      summary << "wrote " << output << ": " << seq.number_of_frames() << " frames of " << seq.number_of_vertices()
-                << " vertices (decoded in " << decode_seconds << " s)" << std::endl;
+      summary << "wrote " << output << ": " << frames << " frames of " << V << " vertices (decoded in " << decode_seconds
+                << " s)" << std::endl;
     return 0;
   });
 }

@@ -138,11 +138,21 @@ inline void check_output_timing(const std::string& output, const std::string& fo
   }
 }
 
-/// Writes `seq` to `output` in the format of its extension (output_format()), with the timing
-/// of `o` (glTF output: frame k at k / fps).
+/// True if `output` is written a frame at a time (PC2, MDD), false if it needs the whole
+/// sequence (glTF).
+inline bool is_streamed_output(const std::string& output_argument, const Sequence_output_options& o)
+{
+  const std::string format = output_format(output_argument, o.stdout_format);
+  return format == "pc2" || format == "mdd";
+}
+
+/// Writes F frames of V vertices to the PC2 or MDD `output` (is_streamed_output()), frame f
+/// being the 3 V coordinates at frame_source(f), with the timing of `o`, without holding them.
 /// "-" writes to standard output (in the format of --format), through /dev/stdout, which the
 /// writers write in place.
-inline void write_sequence(const std::string& output_argument, const MSC::Mesh_sequence& seq, const Sequence_output_options& o)
+template <typename FrameSource>
+void write_frames(const std::string& output_argument, std::size_t V, std::size_t F, const FrameSource& frame_source,
+                  const Sequence_output_options& o)
 {
   const std::string format = output_format(output_argument, o.stdout_format);
   const std::string output = is_standard_stream(output_argument) ? std::string("/dev/stdout") : output_argument;
@@ -150,10 +160,25 @@ inline void write_sequence(const std::string& output_argument, const MSC::Mesh_s
   if(format == "pc2") {
     check_output_timing(output_argument, format, o);
     const std::pair<float, float> start_and_rate = o.timing.start_frame_and_sample_rate(o.fps);
-    MSC::IO::write_PC2(output, seq, start_and_rate.first, start_and_rate.second);
-  } else if(format == "mdd") {
-    MSC::IO::write_MDD(output, seq, o.timing.times_in_seconds(seq.number_of_frames(), o.fps));
+    MSC::IO::write_PC2(output, V, F, frame_source, start_and_rate.first, start_and_rate.second);
   } else {
+    CGAL_precondition(format == "mdd");
+    MSC::IO::write_MDD(output, V, F, frame_source, o.timing.times_in_seconds(F, o.fps));
+  }
+}
+
+/// Writes `seq` to `output` in the format of its extension (output_format()), with the timing
+/// of `o` (glTF output: frame k at k / fps).
+/// "-" writes to standard output (in the format of --format), through /dev/stdout, which the
+/// writers write in place.
+inline void write_sequence(const std::string& output_argument, const MSC::Mesh_sequence& seq, const Sequence_output_options& o)
+{
+  const std::string output = is_standard_stream(output_argument) ? std::string("/dev/stdout") : output_argument;
+  if(is_streamed_output(output_argument, o)) {
+    write_frames(output_argument, seq.number_of_vertices(), seq.number_of_frames(),
+                 [&seq](std::size_t f) { return seq.frame(f); }, o);
+  } else {
+    if(is_standard_stream(output_argument)) std::cout.flush();
 #ifdef MSC_HAVE_TINYGLTF
     MSC::IO::glTF_animation_options g;
     g.frames_per_second = o.fps;

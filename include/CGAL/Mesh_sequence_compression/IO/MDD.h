@@ -238,21 +238,27 @@ inline std::vector<MDD_header> read_MDD(const std::vector<std::string>& filename
 
 /// \ingroup PkgMeshSequenceCompressionRef
 ///
-/// writes all the frames of `seq` to the MDD file `filename`, atomically (a temporary file in
-/// the same folder is renamed over `filename` once complete; on an error the previous file is
-/// left untouched), with the frame times `frame_times`.
+/// writes `number_of_frames` frames of `number_of_vertices` vertices to the MDD file
+/// `filename`, atomically (a temporary file in the same folder is renamed over `filename` once
+/// complete; on an error, one of `frame_source` included, the previous file is left untouched),
+/// with the frame times `frame_times` and without holding the frames: frame `f` is the `3 V`
+/// coordinates at the pointer that `frame_source(f)` returns, read before the next call, for
+/// `f = 0, 1, ...` in turn (as `write_PC2()` with a frame source).
 ///
 /// MDD stores float32: each `double` coordinate is rounded to the nearest `float`, so a
 /// sequence read from a PC2 or MDD file is written back bit-exactly.
 ///
-/// \throws Invalid_input_error if `seq` has no vertex or no frame, more than 2^31-1 vertices
+/// \tparam FrameSource a function object `const double* (std::size_t f)`
+/// \throws Invalid_input_error if there is no vertex or no frame, more than 2^31-1 vertices
 /// or frames, a coordinate outside the float32 range (the message names frame and vertex), or
 /// if `frame_times` does not hold one finite value per frame.
-/// \throws IO_error if the file cannot be written.
-inline void write_MDD(const std::string& filename, const Mesh_sequence& seq, const std::vector<float>& frame_times)
+/// \throws IO_error if the file cannot be written; and what `frame_source` throws.
+template <typename FrameSource>
+void write_MDD(const std::string& filename, std::size_t number_of_vertices, std::size_t number_of_frames,
+               const FrameSource& frame_source, const std::vector<float>& frame_times)
 {
-  const std::size_t V = seq.number_of_vertices();
-  const std::size_t F = seq.number_of_frames();
+  const std::size_t V = number_of_vertices;
+  const std::size_t F = number_of_frames;
   const std::size_t int32_max = std::size_t(std::numeric_limits<std::int32_t>::max());
   if(V == 0 || F == 0)
     throw Invalid_input_error(filename + ": cannot write an MDD file of " + std::to_string(V) + " vertices and "
@@ -277,7 +283,7 @@ inline void write_MDD(const std::string& filename, const Mesh_sequence& seq, con
     os.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
 
     for(std::size_t f = 0; f < F; ++f) {
-      const double* xyz = seq.frame(f);
+      const double* xyz = frame_source(f);
       bytes.clear();
       for(std::size_t i = 0; i < 3 * V; ++i) {
         const float x = static_cast<float>(xyz[i]); // round to nearest
@@ -291,6 +297,17 @@ inline void write_MDD(const std::string& filename, const Mesh_sequence& seq, con
         throw IO_error(filename + ": write error in frame " + std::to_string(f));
     }
   });
+}
+
+/// \ingroup PkgMeshSequenceCompressionRef
+///
+/// writes all the frames of `seq` to the MDD file `filename`, atomically, with the frame times
+/// `frame_times`, as the other overload (which see for the rounding to float32 and the errors).
+/// \throws Invalid_input_error, IO_error as the other overload.
+inline void write_MDD(const std::string& filename, const Mesh_sequence& seq, const std::vector<float>& frame_times)
+{
+  write_MDD(filename, seq.number_of_vertices(), seq.number_of_frames(),
+            [&seq](std::size_t f) { return seq.frame(f); }, frame_times);
 }
 
 /// \ingroup PkgMeshSequenceCompressionRef

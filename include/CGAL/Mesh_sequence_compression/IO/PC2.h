@@ -289,27 +289,35 @@ inline std::vector<PC2_header> read_PC2(const std::vector<std::string>& filename
 
 /// \ingroup PkgMeshSequenceCompressionRef
 ///
-/// writes all the frames of `seq` to the PC2 file `filename`, atomically (a temporary file
-/// in the same folder is renamed over `filename` once complete; on an error the previous file
-/// is left untouched).
+/// writes `number_of_frames` frames of `number_of_vertices` vertices to the PC2 file
+/// `filename`, atomically (a temporary file in the same folder is renamed over `filename` once
+/// complete; on an error, one of `frame_source` included, the previous file is left untouched),
+/// without holding the frames: frame `f` is the `3 V` coordinates (`x y z` per vertex) at the
+/// pointer that `frame_source(f)` returns, read before the next call, for `f = 0, 1, ...` in
+/// turn. This writes a sequence as it is decoded (`Mesh_sequence_decoder::decode_frames()`
+/// into one buffer), in memory proportional to V.
 ///
 /// PC2 stores float32: each `double` coordinate is rounded to the nearest `float` (ties to
 /// even), so a sequence read from a PC2 file is written back bit-exactly, while other
 /// values lose precision (relative error at most 2^-24).
 ///
+/// \tparam FrameSource a function object `const double* (std::size_t f)`
 /// \param filename the file to write
-/// \param seq the sequence; it needs at least one vertex and one frame
+/// \param number_of_vertices V, at least 1
+/// \param number_of_frames at least 1
+/// \param frame_source gives the frames
 /// \param start_frame the `startFrame` field of the header
 /// \param sample_rate the `sampleRate` field of the header
-/// \throws Invalid_input_error if `seq` has no vertex or no frame, more than 2^31-1 vertices
+/// \throws Invalid_input_error if there is no vertex or no frame, more than 2^31-1 vertices
 /// or frames, a coordinate outside the float32 range (the message names frame and vertex), or
 /// if `start_frame` or `sample_rate` is not finite.
-/// \throws IO_error if the file cannot be written.
-inline void write_PC2(const std::string& filename, const Mesh_sequence& seq,
-                      float start_frame = 0.f, float sample_rate = 1.f)
+/// \throws IO_error if the file cannot be written; and what `frame_source` throws.
+template <typename FrameSource>
+void write_PC2(const std::string& filename, std::size_t number_of_vertices, std::size_t number_of_frames,
+               const FrameSource& frame_source, float start_frame = 0.f, float sample_rate = 1.f)
 {
-  const std::size_t V = seq.number_of_vertices();
-  const std::size_t F = seq.number_of_frames();
+  const std::size_t V = number_of_vertices;
+  const std::size_t F = number_of_frames;
   const std::size_t int32_max = std::size_t(std::numeric_limits<std::int32_t>::max());
   if(V == 0 || F == 0)
     throw Invalid_input_error(filename + ": cannot write a PC2 file of " + std::to_string(V) + " vertices and "
@@ -332,7 +340,7 @@ inline void write_PC2(const std::string& filename, const Mesh_sequence& seq,
     os.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
 
     for(std::size_t f = 0; f < F; ++f) {
-      const double* xyz = seq.frame(f);
+      const double* xyz = frame_source(f);
       bytes.clear();
       for(std::size_t i = 0; i < 3 * V; ++i) {
         const float x = static_cast<float>(xyz[i]); // round to nearest
@@ -346,6 +354,23 @@ inline void write_PC2(const std::string& filename, const Mesh_sequence& seq,
         throw IO_error(filename + ": write error in frame " + std::to_string(f));
     }
   });
+}
+
+/// \ingroup PkgMeshSequenceCompressionRef
+///
+/// writes all the frames of `seq` to the PC2 file `filename`, atomically, as the other
+/// overload (which see for the rounding to float32 and the errors).
+///
+/// \param filename the file to write
+/// \param seq the sequence; it needs at least one vertex and one frame
+/// \param start_frame the `startFrame` field of the header
+/// \param sample_rate the `sampleRate` field of the header
+/// \throws Invalid_input_error, IO_error as the other overload.
+inline void write_PC2(const std::string& filename, const Mesh_sequence& seq,
+                      float start_frame = 0.f, float sample_rate = 1.f)
+{
+  write_PC2(filename, seq.number_of_vertices(), seq.number_of_frames(),
+            [&seq](std::size_t f) { return seq.frame(f); }, start_frame, sample_rate);
 }
 
 } // namespace IO
