@@ -4,7 +4,7 @@
 // Rate-distortion, speed and rate-control figures of Mesh_sequence_encoder / _decoder.
 //
 //   benchmark_codec [--data DIR] [--sequences cow,dance,...] [--rates 4,6,8] [--clusters K]
-//                   [--rmse] [--sample] [--paper-scheme | --paper-scheme-only]
+//                   [--rmse] [--sample] [--paper-scheme | --paper-scheme-only] [--thread-speedup]
 //
 // For each sequence (the shared data under DIR, default $MESH_SEQUENCE_DATA_DIR or
 // MSC_DATA_DIR; with --sample the shipped sample too) and each target rate: the achieved
@@ -17,6 +17,8 @@
 // Side information (reference mesh, key vector, weights) is decoded once before timing;
 // transforms and residuals are timed (a fresh decoder each run); then the streaming decode on
 // two threads sharing one decoder (each half of the frames), with its ratio to one thread.
+// With --thread-speedup, the encoder again on 1 and on 2 threads (number_of_threads), the
+// segmentation given: each stage's time ratio.
 // With --rmse, the per-frame RMSE too. With --paper-scheme, each rate is coded a second time with trajectory_basis(false)
 // (the paper's scheme), in the same run; with --paper-scheme-only, only so (the paper's Fig. 4).
 
@@ -36,6 +38,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -66,7 +69,7 @@ double seconds_since(std::chrono::steady_clock::time_point t)
 }
 
 void run(const std::string& name, const Surface_mesh& sm, const MSC::Mesh_sequence& seq, const std::vector<double>& rates,
-         unsigned clusters, bool per_frame, bool paper_scheme_too, bool paper_scheme_only)
+         unsigned clusters, bool per_frame, bool paper_scheme_too, bool paper_scheme_only, bool thread_speedup)
 {
   const std::size_t V = seq.number_of_vertices(), F = seq.number_of_frames();
   std::cout << "== " << name << ": " << V << " vertices, " << F << " frames, K = " << clusters << std::endl;
@@ -178,6 +181,32 @@ void run(const std::string& name, const Surface_mesh& sm, const MSC::Mesh_sequen
               << stream_seconds / two_thread_seconds << " x one thread; first coded frame on a fresh decoder "
               << first_frame_seconds << " s (" << 100 * first_frame_seconds / stream_seconds
               << " % of the one-thread time)" << std::endl;
+    if(thread_speedup) {
+      // The encoder on 1 and on 2 threads (the same stream: it does not depend on the count),
+      // each stage's time and the ratio, best of 2 runs each.
+      std::map<std::string, double> seconds[2];
+      double total[2] = {1e300, 1e300};
+      for(int run = 0; run < 2; ++run)
+        for(unsigned t = 1; t <= 2; ++t) {
+          std::ostringstream again;
+          CGAL::Mesh_sequence_encoder<Surface_mesh> encoder(
+            sm, MSC::parameters::target_bpvf(rates[r]).vertex_cluster_map(CGAL::make_property_map(clusters_of))
+                  .trajectory_basis(basis).number_of_threads(t));
+          const MSC::Mesh_sequence_encoding_statistics st = encoder.encode(seq, again);
+          if(again.str() != bytes) std::cout << "  WARNING: the stream on " << t << " threads differs" << std::endl;
+          total[t - 1] = std::min(total[t - 1], st.total_seconds);
+          for(const auto& p : st.seconds) {
+            auto it = seconds[t - 1].find(p.first);
+            if(it == seconds[t - 1].end() || p.second < it->second) seconds[t - 1][p.first] = p.second;
+          }
+        }
+      std::cout << "  encode on 1 -> 2 threads (segmentation given): " << total[0] << " -> " << total[1] << " s, "
+                << total[0] / total[1] << " x;";
+      for(const auto& p : seconds[0])
+        if(seconds[1].count(p.first) && p.second > 0.01)
+          std::cout << " " << p.first << " " << p.second / seconds[1][p.first] << " x";
+      std::cout << std::endl;
+    }
     if(per_frame) {
       std::cout << "  rmse per frame:";
       for(double x : rmse) std::cout << " " << x;
@@ -195,7 +224,7 @@ int main(int argc, char** argv)
   std::vector<std::string> names = {"cow", "dance", "chicken_crossing", "horse_gallop", "samba"};
   std::vector<double> rates = {4, 6, 8};
   unsigned clusters = 30;
-  bool per_frame = false, with_sample = false, paper_scheme_too = false, paper_scheme_only = false;
+  bool per_frame = false, with_sample = false, paper_scheme_too = false, paper_scheme_only = false, thread_speedup = false;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--data" && i + 1 < argc) data = argv[++i];
@@ -206,6 +235,7 @@ int main(int argc, char** argv)
     else if(a == "--sample") with_sample = true;
     else if(a == "--paper-scheme") paper_scheme_too = true;
     else if(a == "--paper-scheme-only") paper_scheme_only = true;
+    else if(a == "--thread-speedup") thread_speedup = true;
     else { std::cerr << "unknown argument " << a << std::endl; return 2; }
   }
   try {
@@ -215,7 +245,7 @@ int main(int argc, char** argv)
       std::vector<Surface_mesh::Vertex_index> vs;
       for(std::size_t v = 0; v < seq.number_of_vertices(); ++v) vs.push_back(sm.add_vertex(seq.point<K::Point_3>(0, v)));
       for(const auto& t : seq.triangles()) sm.add_face(vs[t[0]], vs[t[1]], vs[t[2]]);
-      run("sample", sm, seq, rates, clusters, per_frame, paper_scheme_too, paper_scheme_only);
+      run("sample", sm, seq, rates, clusters, per_frame, paper_scheme_too, paper_scheme_only, thread_speedup);
     }
     if(!std::filesystem::is_directory(data)) {
       std::cout << "shared data not found at " << data << " (set MESH_SEQUENCE_DATA_DIR); skipped" << std::endl;
@@ -229,7 +259,7 @@ int main(int argc, char** argv)
       Surface_mesh sm;
       MSC::IO::read_reference_mesh(files.obj, sm);
       const MSC::Mesh_sequence seq = MSC::IO::read_mesh_sequence(files.obj, files.pc2);
-      run(name, sm, seq, rates, clusters, per_frame, paper_scheme_too, paper_scheme_only);
+      run(name, sm, seq, rates, clusters, per_frame, paper_scheme_too, paper_scheme_only, thread_speedup);
     }
   } catch(const std::exception& e) {
     std::cerr << "benchmark_codec: " << e.what() << std::endl;
