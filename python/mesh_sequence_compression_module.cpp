@@ -375,6 +375,24 @@ py::object decode(const py::buffer& data, const std::optional<std::int64_t>& fir
   return std::move(out);
 }
 
+// Frame after frame into a PC2 file, the stream's timing kept: memory proportional to V.
+void decode_to_pc2(const py::buffer& data, const std::filesystem::path& path, const py::object& triangles)
+{
+  CGAL::Mesh_sequence_decoder decoder = open_stream(data);
+  if(!triangles.is_none()) decoder.set_reference_connectivity(triangles_from(triangles));
+  if(!decoder.knows_connectivity())
+    throw py::value_error("decode_to_pc2: the stream was encoded with omit_connectivity=True: pass the receiver's "
+                          "triangles (those given to encode) with triangles=");
+  py::gil_scoped_release release;
+  const std::pair<float, float> timing =
+    decoder.frame_timing().start_frame_and_sample_rate(MSC::Frame_timing::default_frames_per_second);
+  std::vector<double> frame(3 * decoder.number_of_vertices());
+  MSC::IO::write_PC2(path.string(), decoder.number_of_vertices(), decoder.number_of_frames(), [&](std::size_t f) {
+    decoder.decode_frames(f, f + 1, frame.data());
+    return static_cast<const double*>(frame.data());
+  }, timing.first, timing.second);
+}
+
 // What `mesh_sequence_codec info --json` reports, but the file name.
 py::dict info(const py::buffer& data)
 {
@@ -546,6 +564,17 @@ PYBIND11_MODULE(mesh_sequence_compression, m)
         "    with their orientation, possibly in another order).\n\n"
         "Raises CorruptedStreamError (a ValueError) if the stream is damaged, ValueError on a bad range or\n"
         "connectivity. The GIL is released while decoding.");
+
+  m.def("decode_to_pc2", &decode_to_pc2, py::arg("data"), py::arg("path"), py::kw_only(),
+        py::arg("triangles") = py::none(),
+        "decode_to_pc2(data, path, *, triangles=None)\n\n"
+        "Decompresses every frame of a stream of encode() into the PC2 point cache `path`, a frame at a time (in\n"
+        "memory proportional to the number of vertices, whatever the number of frames), atomically (a temporary\n"
+        "file renamed when complete; on an error the previous file is left as it was). The stream's frame timing\n"
+        "is written (start frame and sample rate; times evenly spaced at 30 frames per second).\n\n"
+        "triangles: as for decode(), for a stream encoded with omit_connectivity=True.\n\n"
+        "Raises CorruptedStreamError (a ValueError) if the stream is damaged, ValueError if its frame times are not\n"
+        "evenly spaced (PC2 cannot hold them), OSError if the file cannot be written. The GIL is released.");
 
   m.def("info", &info, py::arg("data"),
         "info(data) -> dict\n\n"

@@ -421,3 +421,30 @@ def test_dance_at_2_bpvf():
     assert kg < 1
     assert stats["clusters"] == msc.info(data)["clusters"] == 30
     assert 2.0 * 0.97 <= stats["bpvf"] <= 2.0 * 1.01
+
+
+def test_decode_to_pc2_writes_what_decode_returns(grid, tmp_path):
+    frames, triangles = grid
+    data = msc.encode(triangles, frames, 8.0, clusters=4, start_frame=2.0, sample_rate=0.5)
+    path = tmp_path / "decoded.pc2"
+    path.write_bytes(b"previous content")
+    msc.decode_to_pc2(data, path)
+    back = msc.read_pc2(path)
+    assert back.shape == frames.shape
+    # PC2 holds float32: the decoded float64 frames rounded to nearest
+    assert np.array_equal(back, msc.decode(data).astype(np.float32))
+    assert np.frombuffer(path.read_bytes()[20:28], dtype="<f4").tolist() == [2.0, 0.5]
+    # the last byte of the residuals (in the last frame's chunk): an error once the frames before
+    # are written, and the previous file stays, with no temporary
+    info = msc.info(data)
+    end = info["bytes"] - sum(info["sections"].values())
+    for name, size in info["sections"].items():
+        end += size
+        if name == "residuals":
+            break
+    damaged = bytearray(data)
+    damaged[end - 1] ^= 0xFF
+    with pytest.raises(msc.CorruptedStreamError, match="residuals"):
+        msc.decode_to_pc2(bytes(damaged), path)
+    assert np.array_equal(msc.read_pc2(path), back)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["decoded.pc2"]
