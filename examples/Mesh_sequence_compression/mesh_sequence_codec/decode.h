@@ -4,9 +4,10 @@
 // mesh_sequence_codec decode IN|- -o OUT.pc2|OUT.mdd|OUT.glb|OUT.gltf [--mesh-out REF.obj]
 //                            [--frames I:J | --first N --last M] [--reference-mesh MESH [--triangulate]]
 //                            [--fps R] [--step] [--quiet] [--json]
-// Decompresses a stream into a PC2 or MDD cache or a glTF morph-target animation (by the
-// extension of -o), and the reference mesh; --frames I:J decodes frames
-// I to J inclusive only (random access: the residuals of the other frames are not decoded). A
+// Decompresses a stream into a PC2 or MDD cache (written a frame at a time as it is decoded)
+// or a glTF morph-target animation (by the extension of -o), and the reference mesh;
+// --frames I:J decodes frames I to J inclusive only (random access: the residuals of the
+// other frames are not decoded). A
 // stream of encode --no-connectivity needs the receiver's mesh, --reference-mesh (OBJ/OFF/PLY,
 // the mesh given to encode --mesh: its connectivity and vertex order are checked by hash).
 // The stream's frame timing (of a PC2 or MDD input) is written back: PC2 to PC2 and MDD to MDD
