@@ -347,14 +347,23 @@ std::size_t frame_index(const std::optional<std::int64_t>& i, std::size_t otherw
   return std::size_t(*i);
 }
 
-py::object decode(const py::buffer& data, const std::optional<std::int64_t>& first_frame,
-                  const std::optional<std::int64_t>& last_frame, const py::object& triangles, bool return_triangles)
+// A decoder of `data` that knows its connectivity: the stream's, or the receiver's `triangles`
+// (checked against the stream's hash) for a stream of omit_connectivity=True.
+CGAL::Mesh_sequence_decoder open_stream_with_connectivity(const py::buffer& data, const py::object& triangles,
+                                                          const char* function)
 {
   CGAL::Mesh_sequence_decoder decoder = open_stream(data);
   if(!triangles.is_none()) decoder.set_reference_connectivity(triangles_from(triangles));
   if(!decoder.knows_connectivity())
-    throw py::value_error("decode: the stream was encoded with omit_connectivity=True: pass the receiver's "
-                          "triangles (those given to encode) with triangles=");
+    throw py::value_error(std::string(function) + ": the stream was encoded with omit_connectivity=True: pass the "
+                          "receiver's triangles (those given to encode) with triangles=");
+  return decoder;
+}
+
+py::object decode(const py::buffer& data, const std::optional<std::int64_t>& first_frame,
+                  const std::optional<std::int64_t>& last_frame, const py::object& triangles, bool return_triangles)
+{
+  CGAL::Mesh_sequence_decoder decoder = open_stream_with_connectivity(data, triangles, "decode");
   const std::size_t first = frame_index(first_frame, 0, "first");
   const std::size_t last = frame_index(last_frame, decoder.number_of_frames(), "last");
   const std::size_t V = decoder.number_of_vertices();
@@ -378,11 +387,7 @@ py::object decode(const py::buffer& data, const std::optional<std::int64_t>& fir
 // Frame after frame into a PC2 file, the stream's timing kept: memory proportional to V.
 void decode_to_pc2(const py::buffer& data, const std::filesystem::path& path, const py::object& triangles)
 {
-  CGAL::Mesh_sequence_decoder decoder = open_stream(data);
-  if(!triangles.is_none()) decoder.set_reference_connectivity(triangles_from(triangles));
-  if(!decoder.knows_connectivity())
-    throw py::value_error("decode_to_pc2: the stream was encoded with omit_connectivity=True: pass the receiver's "
-                          "triangles (those given to encode) with triangles=");
+  CGAL::Mesh_sequence_decoder decoder = open_stream_with_connectivity(data, triangles, "decode_to_pc2");
   py::gil_scoped_release release;
   const std::pair<float, float> timing =
     decoder.frame_timing().start_frame_and_sample_rate(MSC::Frame_timing::default_frames_per_second);

@@ -359,7 +359,7 @@ public:
       if(lossless()) decode_lossless_frames(first, last, xyz, cache);
       else decode_lossy_frames(first, last, xyz, cache);
     } catch(...) {
-      cache.forget_all();
+      cache.forget();
       throw;
     }
   }
@@ -387,10 +387,10 @@ private:
     std::vector<double> basis_ahead;
     std::size_t ahead_group = std::size_t(-1), ahead_first = 0, ahead_count = 0;
     std::size_t next_frame = std::size_t(-1); // the frame after the last one decoded
-    void forget() { lossless_chunk.reset(); chunk = std::size_t(-1); }
-    void forget_all()
+    void forget_chunk() { lossless_chunk.reset(); chunk = std::size_t(-1); }
+    void forget()
     {
-      forget();
+      forget_chunk();
       ahead_group = std::size_t(-1);
       next_frame = std::size_t(-1);
     }
@@ -485,7 +485,7 @@ private:
       const std::size_t c = f / G;
       const std::size_t f0 = c * G, nf = (std::min)(number_of_frames(), f0 + G) - f0;
       if(!cache.lossless_chunk || cache.chunk != c) {
-        cache.forget();
+        cache.forget_chunk();
         ix.chunks.check(c);
         cache.lossless_chunk.reset(
           new Lossless_chunk_decoder(adjacency(), m.cluster, m.K, ix.chunks.data[c], ix.chunks.size[c], V, f0, nf));
@@ -523,7 +523,7 @@ private:
       const std::size_t c = (f - 1) / G;
       const std::size_t f0 = c * G, nf = (std::min)(number_of_frames() - 1, f0 + G) - f0;
       if(c != cache.chunk) {
-        cache.forget();
+        cache.forget_chunk();
         ix.chunks.check(c);
         cache.chunk_values.resize(3 * V * nf);
         Mesh_sequence_compression::internal::decode_residual_chunk(residual_tables(), adjacency(), ix.chunks.data[c],
@@ -552,9 +552,8 @@ private:
     if(group.components == 0) return;
     if(!(cache.ahead_group == g && cache.ahead_first <= t && t < cache.ahead_first + cache.ahead_count)) {
       const std::size_t wanted = cache.next_frame == f ? std::size_t(4) : last - f;
-      const std::size_t m = (std::min)({wanted, std::size_t(4), (std::min)(group.frames, number_of_frames() - 1 - g * n) - t});
+      const std::size_t m = (std::min)({wanted, std::size_t(4), group.frames - t});
       cache.basis_ahead.resize(3 * V * m);
-      cache.ahead_group = std::size_t(-1); // until computed
       MSCI::basis_contributions(group, t, m, V, cache.basis_ahead.data());
       cache.ahead_group = g;
       cache.ahead_first = t;

@@ -136,7 +136,7 @@ public:
           for(std::size_t j = 0; j < k; ++j) C(Eigen::Index(v), Eigen::Index(j)) = g.coefficient(v, j);
         for(std::size_t t = 0; t < n; ++t)
           for(std::size_t a = 0; a < 3; ++a)
-            for(std::size_t j = 0; j < k; ++j) B(Eigen::Index(a * n + t), Eigen::Index(j)) = g.rows[(t * 3 + a) * k + j];
+            for(std::size_t j = 0; j < k; ++j) B(Eigen::Index(a * n + t), Eigen::Index(j)) = g.basis_entry(t, a, j);
         left_of_group.noalias() -= C * B.transpose();
       }
       for(std::size_t t = 0; t < n; ++t) {

@@ -51,18 +51,25 @@ struct Basis_group_levels
   std::vector<std::int32_t> coefficients; // V x k, vertex major
 };
 
-/// A group's basis, dequantized, laid out for the decoder: for frame t of the group and axis
-/// a, the k entries b_j(a, t) are contiguous; the coefficients go by pairs of vertices, the
-/// two vertices' coefficient j side by side (so that add_basis_contribution() computes two
-/// vertices with one vector operation), the last pair padded with zeros when V is odd.
+/// A group's basis, dequantized, laid out for add_basis_contribution(), which computes two
+/// vertices with one vector operation: for frame t of the group and axis a, the k entries
+/// b_j(a, t) are contiguous, each stored twice (the factor of both vertices of a pair); the
+/// coefficients go by pairs of vertices, the two vertices' coefficient j side by side, the
+/// last pair padded with zeros when V is odd.
 struct Basis_group
 {
   std::size_t frames = 0, components = 0;
-  std::vector<double> rows;         // n x 3 x k
-  std::vector<double> paired_rows;  // the same, each entry twice (a vector of the pair's factor)
+  std::vector<double> paired_rows;  // n x 3 x k x 2
   std::vector<double> coefficients; // ceil(V / 2) x k x 2
 
-  double coefficient(std::size_t v, std::size_t j) const { return coefficients[(v / 2) * 2 * components + 2 * j + v % 2]; }
+  /// b_j(a, t)
+  double basis_entry(std::size_t t, std::size_t a, std::size_t j) const
+  {
+    return paired_rows[2 * ((t * 3 + a) * components + j)];
+  }
+  /// where coefficient j of vertex v is in `coefficients`
+  std::size_t coefficient_index(std::size_t v, std::size_t j) const { return (v / 2) * 2 * components + 2 * j + v % 2; }
+  double coefficient(std::size_t v, std::size_t j) const { return coefficients[coefficient_index(v, j)]; }
 };
 
 inline Basis_group dequantize_basis_group(const Basis_group_levels& q, std::size_t V)
@@ -71,18 +78,19 @@ inline Basis_group dequantize_basis_group(const Basis_group_levels& q, std::size
   g.frames = q.frames;
   g.components = q.components;
   const std::size_t n = q.frames, k = q.components;
-  g.rows.assign(n * 3 * k, 0.0);
+  g.paired_rows.assign(2 * n * 3 * k, 0.0);
   for(std::size_t j = 0; j < k; ++j) {
     const double unit = std::ldexp(1.0, -int(q.bits[j]));
     for(std::size_t a = 0; a < 3; ++a)
-      for(std::size_t t = 0; t < n; ++t) g.rows[(t * 3 + a) * k + j] = rounded_product(double(q.basis[(j * 3 + a) * n + t]), unit);
+      for(std::size_t t = 0; t < n; ++t) {
+        double* entry = g.paired_rows.data() + 2 * ((t * 3 + a) * k + j);
+        entry[0] = entry[1] = rounded_product(double(q.basis[(j * 3 + a) * n + t]), unit);
+      }
   }
-  g.paired_rows.resize(2 * g.rows.size());
-  for(std::size_t i = 0; i < g.rows.size(); ++i) g.paired_rows[2 * i] = g.paired_rows[2 * i + 1] = g.rows[i];
   g.coefficients.assign((V + 1) / 2 * 2 * k, 0.0);
   for(std::size_t v = 0; v < V; ++v)
     for(std::size_t j = 0; j < k; ++j)
-      g.coefficients[(v / 2) * 2 * k + 2 * j + v % 2] = rounded_product(double(q.coefficients[v * k + j]), q.step);
+      g.coefficients[g.coefficient_index(v, j)] = rounded_product(double(q.coefficients[v * k + j]), q.step);
   return g;
 }
 
@@ -97,6 +105,8 @@ void basis_contributions(const Basis_group& g, std::size_t t, std::size_t V, dou
 {
   static_assert(M >= 1 && M <= 4, "at most 4 frames at once (the sums stay in registers)");
   const std::size_t k = g.components;
+  const double* b[M]; // frame t + i: the paired entries of x, then y, then z
+  for(std::size_t i = 0; i < M; ++i) b[i] = g.paired_rows.data() + 2 * (t + i) * 3 * k;
   for(std::size_t v = 0; v < V; v += 2) {
     const double* c = g.coefficients.data() + v * k; // the pair (v, v + 1)
     double s[M][6];
@@ -105,15 +115,13 @@ void basis_contributions(const Basis_group& g, std::size_t t, std::size_t V, dou
     Pair sum[M][3];
     for(std::size_t i = 0; i < M; ++i)
       for(std::size_t a = 0; a < 3; ++a) sum[i][a] = Pair{0, 0};
-    const double* pb[M];
-    for(std::size_t i = 0; i < M; ++i) pb[i] = g.paired_rows.data() + 2 * (t + i) * 3 * k;
     for(std::size_t j = 0; j < k; ++j) {
       Pair cj;
       __builtin_memcpy(&cj, c + 2 * j, sizeof cj);
       for(std::size_t i = 0; i < M; ++i)
         for(std::size_t a = 0; a < 3; ++a) {
           Pair bj;
-          __builtin_memcpy(&bj, pb[i] + 2 * (a * k + j), sizeof bj);
+          __builtin_memcpy(&bj, b[i] + 2 * (a * k + j), sizeof bj);
           Pair p = cj * bj;
           // rounded before the sum, as rounded_product(): no multiply-add contraction
 #  if defined(__x86_64__)
@@ -127,15 +135,14 @@ void basis_contributions(const Basis_group& g, std::size_t t, std::size_t V, dou
     for(std::size_t i = 0; i < M; ++i)
       for(std::size_t a = 0; a < 3; ++a) s[i][a] = sum[i][a][0], s[i][3 + a] = sum[i][a][1];
 #else
-    const double* b[M];
-    for(std::size_t i = 0; i < M; ++i) b[i] = g.rows.data() + (t + i) * 3 * k; // x, then y, then z
     for(std::size_t i = 0; i < M; ++i)
       for(std::size_t a = 0; a < 6; ++a) s[i][a] = 0;
     for(std::size_t j = 0; j < k; ++j)
       for(std::size_t i = 0; i < M; ++i)
         for(std::size_t a = 0; a < 3; ++a) {
-          s[i][a] += rounded_product(c[2 * j], b[i][a * k + j]);
-          s[i][3 + a] += rounded_product(c[2 * j + 1], b[i][a * k + j]);
+          const double bj = b[i][2 * (a * k + j)];
+          s[i][a] += rounded_product(c[2 * j], bj);
+          s[i][3 + a] += rounded_product(c[2 * j + 1], bj);
         }
 #endif
     const std::size_t n = 3 * (std::min)(V - v, std::size_t(2));
@@ -158,9 +165,9 @@ inline void add_basis_contribution(const Basis_group& g, std::size_t t, std::siz
 }
 
 /// The contributions of group `g` to its frames t, ..., t + m - 1 (1 <= m <= 4), written to
-/// `out` (3 V values per frame, frame after frame), for a group with components: adding them to a prediction gives the
-/// doubles of add_basis_contribution(), which they compute faster by reading the coefficients
-/// once for the m frames.
+/// `out` (3 V values per frame, frame after frame), for a group with components: adding them to
+/// a prediction gives the doubles of add_basis_contribution(), computed faster by reading the
+/// coefficients once for the m frames.
 inline void basis_contributions(const Basis_group& g, std::size_t t, std::size_t m, std::size_t V, double* out)
 {
   CGAL_precondition(g.components > 0 && m >= 1 && m <= 4 && t + m <= g.frames);
