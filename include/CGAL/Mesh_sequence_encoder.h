@@ -450,7 +450,9 @@ public:
     if(frames.number_of_triangles() != reference_.number_of_triangles() && frames.number_of_triangles() != 0)
       throw MSC::Invalid_input_error("Mesh_sequence_encoder: the frames have " + std::to_string(frames.number_of_triangles())
                                      + " triangles, the reference mesh has " + std::to_string(reference_.number_of_triangles()));
-    // The reference mesh's connectivity is the one coded.
+    // The reference mesh's connectivity is the one coded: the frames are copied under it only
+    // when theirs differs (a copy of the whole input otherwise saved).
+    if(frames.triangles() == reference_.triangles()) return encode_checked(frames, os);
     MSC::Mesh_sequence seq(V_, reference_.triangles());
     seq.reserve_frames(frames.number_of_frames());
     for(std::size_t f = 0; f < frames.number_of_frames(); ++f) seq.append_frame(frames.frame(f));
@@ -542,12 +544,11 @@ private:
     std::vector<std::uint32_t> clusters = clusters_;
     std::size_t K = K_;
     bool segmentation_fallback = false;
-    MSC::Mesh_sequence centred; // the segmentation's input
     if(segment_) {
       if(settings_.progress) settings_.progress("segmentation", 0);
-      centred = MSC::internal::centred_sequence(seq);
       try {
-        clusters = segment_(centred, K_);
+        // the segmentation's input, freed before the encodings (a copy of the whole input)
+        clusters = segment_(MSC::internal::centred_sequence(seq), K_);
       } catch(const MSC::Invalid_input_error&) {
         // the reference mesh's geometry defeats the segmentation (no area: a frame 0 collapsed
         // to a point or a curve; magnitudes whose areas overflow): one cluster, which every
@@ -648,6 +649,7 @@ private:
     // segmentation's time growing faster than K (samba, 9971 vertices: 1.4 s at 60 clusters,
     // 2.9 s at 120, 11.5 s at 240).
     if(clusters_won) {
+      const MSC::Mesh_sequence centred = MSC::internal::centred_sequence(seq);
       for(std::size_t k = 2 * K; k <= MSC::internal::max_stream_clusters && 64 * k <= seq.number_of_vertices(); k *= 2) {
         Candidate more;
         std::vector<std::uint32_t> finer;
@@ -719,7 +721,7 @@ private:
     stats.reference_bits_per_vertex = 8.0 * double(encoded.reference_bytes) / double(V);
     if(stats.target.kind == MSC::Encoding_target_kind::rate) stats.target.achieved = stats.bpvf;
     if(encoded.needs_lossless()) return; // no stream: the caller falls back to the lossless coder
-    if(encoded.reconstruction.number_of_frames() == 0) { // lossless
+    if(!encoded.lossy) {
       stats.minimum_bpvf = stats.bpvf;
       stats.kg_error = 0;
       stats.rmse = 0;
@@ -727,12 +729,8 @@ private:
       return;
     }
     stats.max_vertex_error = encoded.max_vertex_error;
-    try {
-      stats.kg_error = MSC::kg_error(seq, encoded.reconstruction);
-    } catch(const MSC::Invalid_input_error&) {
-      stats.kg_error = 0; // the original never moves away from its centroids
-    }
-    stats.rmse = MSC::rmse(seq, encoded.reconstruction);
+    stats.kg_error = encoded.kg_error;
+    stats.rmse = encoded.rmse;
   }
 
   Mesh_sequence_compression::Mesh_sequence reference_;

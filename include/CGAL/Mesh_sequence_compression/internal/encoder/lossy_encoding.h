@@ -37,10 +37,12 @@ namespace Mesh_sequence_compression {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-/// The motion predictions of frames 1..F-1 and the errors against them (3 V per frame).
+/// The errors of frames 1..F-1 against their motion prediction (3 V per frame). The
+/// predictions themselves are not kept (an array of the whole sequence's size): whoever needs
+/// one computes it again with predict_frame(), which gives the same doubles.
 struct Prediction_errors
 {
-  std::vector<double> prediction, residual;
+  std::vector<double> residual;
   double max_abs = 0; // the largest |residual|
 };
 
@@ -48,11 +50,11 @@ inline Prediction_errors prediction_errors(const Mesh_sequence& seq, const Side_
 {
   const std::size_t V = seq.number_of_vertices(), F = seq.number_of_frames(), n = 3 * V * (F - 1);
   Prediction_errors e;
-  e.prediction.resize(n);
   e.residual.resize(n);
+  std::vector<double> prediction(3 * V);
   for(std::size_t i = 1; i < F; ++i) {
-    double* p = e.prediction.data() + 3 * V * (i - 1);
-    predict_frame(side.model, side.frame0.data(), i, p);
+    const double* p = prediction.data();
+    predict_frame(side.model, side.frame0.data(), i, prediction.data());
     const double* x = seq.frame(i);
     double* r = e.residual.data() + 3 * V * (i - 1);
     for(std::size_t j = 0; j < 3 * V; ++j) {
@@ -104,7 +106,7 @@ public:
     out_.values.resize(n_);
     if(settings.trajectory_basis)
       components_ = grouped_trajectory_components(errors.residual.data(), V_, coded_, group_frames_);
-    if(!components_.empty()) left_.resize(n_);
+    left_.resize(components_.size());
   }
 
   bool has_basis() const { return !components_.empty(); }
@@ -125,9 +127,12 @@ public:
       out_.basis.push_back(dequantize_basis_group(q, V_));
       out_.basis_components += q.components;
       // What the basis leaves, by a matrix product: these values are only quantized, the
-      // reconstruction (reconstruct_sequence) adds the basis with the decoder's function.
+      // reconstruction (reconstruct_frames) adds the basis with the decoder's function.
       const std::size_t n = c.frames, k = q.components;
-      Eigen::MatrixXd left_of_group = c.trajectories;
+      // the group's own layout (V x 3n) is kept: a copy in the frames' layout would be one
+      // more array of the whole sequence's size
+      Eigen::MatrixXd& left_of_group = left_[std::size_t(&c - components_.data())];
+      left_of_group = c.trajectories;
       if(k > 0) {
         const Basis_group& g = out_.basis.back();
         Eigen::MatrixXd C(static_cast<Eigen::Index>(V_), static_cast<Eigen::Index>(k));
@@ -139,33 +144,40 @@ public:
             for(std::size_t j = 0; j < k; ++j) B(Eigen::Index(a * n + t), Eigen::Index(j)) = g.basis_entry(t, a, j);
         left_of_group.noalias() -= C * B.transpose();
       }
-      for(std::size_t t = 0; t < n; ++t) {
-        double* r = left_.data() + 3 * V_ * (c.first + t);
-        for(std::size_t v = 0; v < V_; ++v)
-          for(std::size_t a = 0; a < 3; ++a) r[3 * v + a] = left_of_group(Eigen::Index(v), Eigen::Index(a * n + t));
-      }
     }
     out_.basis_group_frames = group_frames_;
     if(write_section) out_.basis_section = write_basis_section(group_frames_, groups);
   }
 
-  /// The errors left to quantize (3 V per coded frame): those the basis leaves, or all of them.
-  const double* left() const { return components_.empty() ? errors_.residual.data() : left_.data(); }
-
-  /// Quantizes left() with `steps` and the settings' rounding; returns the squared error.
+  /// Quantizes the errors left (those the basis leaves, or all of them) with `steps` and the
+  /// settings' rounding; returns the squared error. The values run frame by frame, vertex by
+  /// vertex, whatever the layout the errors are kept in.
   double quantize(const double steps[3])
   {
     for(int a = 0; a < 3; ++a) out_.steps[a] = steps[a];
     const double inv[3] = {1 / steps[0], 1 / steps[1], 1 / steps[2]};
-    const double* r = left();
     double d = 0;
-    for(std::size_t j = 0; j < n_; j += 3)
-      for(int a = 0; a < 3; ++a) {
-        const std::int32_t n = quantize_residual(r[j + a], inv[a], settings_.rounding);
-        out_.values[j + a] = n;
-        const double e = r[j + a] - double(n) * steps[a];
-        d += e * e;
-      }
+    auto quantize_one = [&](std::size_t j, int a, double r) {
+      const std::int32_t n = quantize_residual(r, inv[a], settings_.rounding);
+      out_.values[j] = n;
+      const double e = r - double(n) * steps[a];
+      d += e * e;
+    };
+    if(components_.empty()) {
+      const double* r = errors_.residual.data();
+      for(std::size_t j = 0; j < n_; j += 3)
+        for(int a = 0; a < 3; ++a) quantize_one(j + a, a, r[j + a]);
+      return d;
+    }
+    for(std::size_t g = 0; g < components_.size(); ++g) { // groups: consecutive frames, in order
+      const Eigen::MatrixXd& m = left_[g];
+      const std::size_t first = components_[g].first, n = components_[g].frames;
+      for(std::size_t t = 0; t < n; ++t)
+        for(std::size_t v = 0; v < V_; ++v)
+          for(int a = 0; a < 3; ++a)
+            quantize_one(3 * V_ * (first + t) + 3 * v + std::size_t(a), a,
+                         m(Eigen::Index(v), Eigen::Index(std::size_t(a) * n + t)));
+    }
     return d;
   }
 
@@ -188,7 +200,7 @@ private:
   std::size_t V_, coded_, n_, frames_per_chunk_;
   std::size_t group_frames_ = 0;
   std::vector<Trajectory_components> components_;
-  std::vector<double> left_; // the errors the basis leaves
+  std::vector<Eigen::MatrixXd> left_; // of each group, the errors its basis leaves (V x 3n, as its trajectories)
   Quantized_residuals out_;
 };
 
@@ -248,31 +260,28 @@ inline Quantized_residuals encode_residuals_at_rate(const Prediction_errors& err
   return std::move(out);
 }
 
-/// The decoder's reconstruction of every frame, exactly.
-inline Mesh_sequence reconstruct_sequence(const Mesh_sequence& seq, const Side_information& side,
-                                          const Prediction_errors& errors, const Quantized_residuals& q,
-                                          const Principal_axes* axes = nullptr)
+/// The decoder's reconstruction of every frame, exactly, a frame at a time into one buffer:
+/// `sink(f, xyz)` gets frame f's 3V coordinates (in the input's axes), for f = 0, 1, ... in
+/// order. The caller measures what it needs without holding the sequence.
+template <typename FrameSink>
+void reconstruct_frames(const Mesh_sequence& seq, const Side_information& side, const Quantized_residuals& q,
+                        const Principal_axes* axes, FrameSink&& sink)
 {
   const std::size_t V = seq.number_of_vertices(), F = seq.number_of_frames();
-  Mesh_sequence decoded(V, seq.triangles());
-  decoded.reserve_frames(F);
   std::vector<double> frame(side.frame0.begin(), side.frame0.end());
   if(axes != nullptr) axes->to_input_axes(frame.data(), V); // the decoder's last step
-  decoded.append_frame(static_cast<const double*>(frame.data()));
+  sink(std::size_t(0), static_cast<const double*>(frame.data()));
   std::vector<double> prediction(3 * V);
   for(std::size_t i = 1; i < F; ++i) {
-    const double* p = errors.prediction.data() + 3 * V * (i - 1);
-    if(!q.basis.empty()) { // the decoder's order: the motion prediction, then the basis
-      std::copy(p, p + 3 * V, prediction.begin());
+    const double* p = prediction.data();
+    predict_frame(side.model, side.frame0.data(), i, prediction.data());
+    if(!q.basis.empty()) // the decoder's order: the motion prediction, then the basis
       add_basis_contribution(q.basis[(i - 1) / q.basis_group_frames], (i - 1) % q.basis_group_frames, V,
                              prediction.data());
-      p = prediction.data();
-    }
     reconstruct_frame(p, q.values.data() + 3 * V * (i - 1), q.steps, V, frame.data());
     if(axes != nullptr) axes->to_input_axes(frame.data(), V);
-    decoded.append_frame(static_cast<const double*>(frame.data()));
+    sink(i, static_cast<const double*>(frame.data()));
   }
-  return decoded;
 }
 
 } // namespace internal

@@ -42,26 +42,66 @@ namespace Mesh_sequence_compression {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-/// The largest Euclidean distance between a vertex of `decoded` and of `input` over all
-/// vertices and frames, `decoded` taken in double precision and rounded to float32 (the
-/// larger): what a caller writing the result to a PC2 file sees too.
-inline double max_vertex_error_as_decoded(const Mesh_sequence& input, const Mesh_sequence& decoded)
+/// The errors of the decoder's reconstruction against the input, from its frames given one at
+/// a time in order (reconstruct_frames()), so that the encoder never holds the reconstructed
+/// sequence. Each sum runs in the order of the whole-sequence function it stands for
+/// (squared_distance() over all coordinates, Mesh_sequence_compression::kg_error(),
+/// Mesh_sequence_compression::rmse()), so the doubles are the same as theirs.
+class Decoded_errors
 {
-  const std::vector<double>& a = input.coordinates();
-  const std::vector<double>& b = decoded.coordinates();
-  CGAL_precondition(a.size() == b.size());
-  double m = 0;
-  for(std::size_t i = 0; i < a.size(); i += 3) {
-    double d = 0, f = 0;
-    for(std::size_t k = 0; k < 3; ++k) {
-      const double e = a[i + k] - b[i + k], g = a[i + k] - double(static_cast<float>(b[i + k]));
-      d += e * e;
-      f += g * g;
+public:
+  explicit Decoded_errors(const Mesh_sequence& input) : input_(input) {}
+
+  void add_frame(std::size_t f, const double* decoded)
+  {
+    CGAL_precondition(f < input_.number_of_frames());
+    const std::size_t V = input_.number_of_vertices();
+    const double* a = input_.frame(f);
+    double c[3] = {0, 0, 0};
+    for(std::size_t v = 0; v < V; ++v)
+      for(int k = 0; k < 3; ++k) c[k] += a[3 * v + k];
+    for(int k = 0; k < 3; ++k) c[k] /= double(V);
+    double frame_squared = 0;
+    for(std::size_t v = 0; v < V; ++v) {
+      double d = 0, g = 0;
+      for(int k = 0; k < 3; ++k) {
+        const double x = decoded[3 * v + k];
+        const double e = a[3 * v + k] - x, r = a[3 * v + k] - double(static_cast<float>(x));
+        const double spread = a[3 * v + k] - c[k];
+        squared_ += e * e;
+        kg_numerator_ += e * e;
+        kg_denominator_ += spread * spread;
+        frame_squared += e * e;
+        d += e * e;
+        g += r * r;
+        if(!std::isfinite(static_cast<float>(x))) within_float32_ = false;
+      }
+      max_squared_ = (std::max)(max_squared_, (std::max)(d, g));
     }
-    m = (std::max)(m, (std::max)(d, f));
+    const double frame_rmse = std::sqrt(frame_squared / double(V));
+    rmse_squares_ += frame_rmse * frame_rmse;
+    ++frames_;
   }
-  return std::sqrt(m);
-}
+
+  /// the sum of the squared coordinate errors
+  double squared_error() const { return squared_; }
+  /// the largest distance of a vertex, the decoded position taken in double precision and
+  /// rounded to float32 (the larger): what a caller writing the result to a PC2 file sees too
+  double max_vertex_error() const { return std::sqrt(max_squared_); }
+  /// Mesh_sequence_compression::kg_error(), in percent; 0 when every frame of the input is a
+  /// single point (the error is undefined, and the input never moves away from its centroids)
+  double kg_error() const { return kg_denominator_ > 0 ? 100.0 * std::sqrt(kg_numerator_ / kg_denominator_) : 0.0; }
+  /// Mesh_sequence_compression::rmse()
+  double rmse() const { return std::sqrt(rmse_squares_ / double(frames_)); }
+  /// whether every decoded coordinate is a finite float32 value
+  bool within_float32() const { return within_float32_; }
+
+private:
+  const Mesh_sequence& input_;
+  double squared_ = 0, kg_numerator_ = 0, kg_denominator_ = 0, rmse_squares_ = 0, max_squared_ = 0;
+  std::size_t frames_ = 0;
+  bool within_float32_ = true;
+};
 
 /// What the decoder's rounding may add to the distance of a vertex on top of the coded error,
 /// for coordinates of magnitude at most `magnitude`: the rounding to float32 of the output
@@ -148,8 +188,7 @@ inline bool encode_residuals_within_bound(const Mesh_sequence& seq, const Predic
     trials.fit_basis(q * factor);
     for(int a = 0; a < 3; ++a) out.steps[a] = q;
     for(std::size_t i = 1; i < F; ++i) {
-      const double* p = errors.prediction.data() + 3 * V * (i - 1);
-      std::copy(p, p + 3 * V, prediction.begin());
+      predict_frame(side.model, side.frame0.data(), i, prediction.data());
       if(!out.basis.empty()) // the decoder's order: the motion prediction, then the basis
         add_basis_contribution(out.basis[(i - 1) / out.basis_group_frames], (i - 1) % out.basis_group_frames, V,
                                prediction.data());

@@ -76,14 +76,16 @@ inline Stream_header make_stream_header(const Mesh_sequence& seq, std::size_t K,
   return header;
 }
 
-/// A stream and what the decoder will make of it (lossy streams; a lossless stream decodes
-/// to the input itself).
+/// A stream and the errors of what the decoder will make of it (lossy streams; a lossless
+/// stream decodes to the input itself).
 struct Encoded_sequence
 {
   std::vector<std::uint8_t> bytes;
   std::size_t reference_bytes = 0; // of the reference mesh section
-  Mesh_sequence reconstruction;    // empty for a lossless stream
-  double max_vertex_error = 0;     // of the reconstruction against the input (max_vertex_error_as_decoded())
+  // when lossy, the errors of the decoder's reconstruction against the input (Decoded_errors:
+  // measured a frame at a time, the reconstructed sequence is never held)
+  bool lossy = false;
+  double squared_error = 0, kg_error = 0, rmse = 0, max_vertex_error = 0;
   bool bound_unreachable = false;  // max_vertex_error only: no lossy stream keeps the bound (no bytes)
   bool outside_float32 = false;    // the lossy reconstruction of a float32-range input leaves that range (no bytes)
 
@@ -174,10 +176,12 @@ inline Encoded_sequence encode_sequence_at_precision(const Mesh_sequence& seq, c
       stats.rate_control_iterations = q.iterations;
       stats.minimum_bpvf = q.minimum_bpvf;
       for(int a = 0; a < 3; ++a) stats.residual_steps[a] = q.steps[a];
-      out.reconstruction = reconstruct_sequence(seq, side, errors, q, axes);
+      Decoded_errors measured(input);
+      reconstruct_frames(seq, side, q, axes,
+                         [&measured](std::size_t f, const double* xyz) { measured.add_frame(f, xyz); });
       // near +-FLT_MAX the coding errors can carry decoded positions past the largest float:
       // a float32 consumer (a PC2 writer) could not hold them, so no such lossy stream is written
-      if(!within_float32_range(out.reconstruction.coordinates()) && within_float32_range(input.coordinates())) {
+      if(!measured.within_float32() && within_float32_range(input.coordinates())) {
         out.outside_float32 = true;
         return out;
       }
@@ -185,11 +189,13 @@ inline Encoded_sequence encode_sequence_at_precision(const Mesh_sequence& seq, c
       residuals = std::move(q.section);
       basis = std::move(q.basis_section);
       // the closed loop of the quality targets: what the decoder will compute, against the input
-      out.max_vertex_error = max_vertex_error_as_decoded(input, out.reconstruction);
+      out.lossy = true;
+      out.squared_error = measured.squared_error();
+      out.kg_error = measured.kg_error();
+      out.rmse = measured.rmse();
+      out.max_vertex_error = measured.max_vertex_error();
       if(target == Encoding_target_kind::kg_error) {
-        achieved.achieved = 100 * std::sqrt(squared_distance(out.reconstruction.coordinates().data(),
-                                                             input.coordinates().data(), input.coordinates().size())
-                                            / spread);
+        achieved.achieved = 100 * std::sqrt(out.squared_error / spread);
         if(achieved.achieved > settings.target_kg_error) {
           if(attempt < 20) continue; // finer steps (2^-0.01 a attempt) until below
           throw Invalid_input_error("Mesh_sequence_encoder: the target KG error of " + format_rate(settings.target_kg_error)
@@ -241,8 +247,8 @@ inline bool chooses_reference_bits(const Encoder_settings& settings)
 /// Encodes `seq` with the key vector `cluster` (values in [0, K)); fills the sizes, steps and
 /// iterations of `stats` (the caller computes rates and errors from the result). When
 /// `uses_principal_axes(settings)`, `seq` is the input in the coding axes `axes` (see
-/// in_coding_axes()) and the reconstruction is returned in the input's axes; `input` is the
-/// input itself (in its axes), against which the quality targets are checked.
+/// in_coding_axes()); `input` is the input itself (in its axes), against which the errors of
+/// the reconstruction are measured and the quality targets checked.
 /// When chooses_reference_bits(settings), a first pass at `settings.reference_bits` (or, below
 /// its minimum rate, at the fewest bits) gives the residual step, a second pass codes at the
 /// precision reference_bits_for_residual_step() derives from it, and the better stream is kept:
@@ -255,10 +261,6 @@ inline Encoded_sequence encode_sequence(const Mesh_sequence& seq, const std::vec
   if(!chooses_reference_bits(settings))
     return encode_sequence_at_precision(seq, cluster, K, settings, stats, clock, axes, input);
   const bool rate = settings.target == Encoding_target_kind::rate;
-  auto squared_error = [&input](const Encoded_sequence& e) {
-    return squared_distance(e.reconstruction.coordinates().data(), input.coordinates().data(),
-                            input.coordinates().size());
-  };
   Encoder_settings first_settings = settings;
   Mesh_sequence_encoding_statistics first_stats = stats;
   Encoded_sequence first;
@@ -294,7 +296,7 @@ inline Encoded_sequence encode_sequence(const Mesh_sequence& seq, const std::vec
     second_ok = false; // more bits than the target allows: the first pass stands
   }
   const bool second_better =
-    second_ok && better_encoding(second, squared_error(second), first, squared_error(first), rate);
+    second_ok && better_encoding(second, second.squared_error, first, first.squared_error, rate);
   const std::size_t iterations = first_stats.rate_control_iterations + (second_ok ? second_stats.rate_control_iterations : 0);
   const double minimum = second_ok ? (std::min)(first_stats.minimum_bpvf, second_stats.minimum_bpvf) : first_stats.minimum_bpvf;
   stats = std::move(second_better ? second_stats : first_stats);
