@@ -28,6 +28,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -98,7 +99,7 @@ inline std::string format_rate(double x)
 class Residual_trials
 {
 public:
-  Residual_trials(const Prediction_errors& errors, const Side_information& side, const Stream_header& header,
+  Residual_trials(Prediction_errors& errors, const Side_information& side, const Stream_header& header,
                   const Encoder_settings& settings)
     : errors_(errors), side_(side), header_(header), settings_(settings), V_(side.model.V), coded_(side.model.F - 1),
       n_(3 * V_ * coded_), frames_per_chunk_(default_frames_per_chunk(V_))
@@ -110,6 +111,14 @@ public:
   }
 
   bool has_basis() const { return !components_.empty(); }
+
+  /// Frees `errors.residual` when the basis's trajectories hold the same values (an array of
+  /// the whole sequence's size); without a basis they are the values quantized, and stay.
+  /// The caller reads the residuals it needs (a Lagrangian allocation) before.
+  void release_residual()
+  {
+    if(!components_.empty()) std::vector<double>().swap(errors_.residual);
+  }
   std::size_t number_of_values() const { return n_; }
 
   /// Fits the basis of every group for the coefficient step `step` (none if infinite); the
@@ -193,7 +202,7 @@ public:
   Quantized_residuals& result() { return out_; }
 
 private:
-  const Prediction_errors& errors_;
+  Prediction_errors& errors_;
   const Side_information& side_;
   const Stream_header& header_;
   const Encoder_settings& settings_;
@@ -207,7 +216,8 @@ private:
 /// Quantizes and codes `errors` so that the stream (`header` with the side sections and the
 /// residual section) lands in [0.98, 1.005] x the target size, aiming at 0.99 x.
 /// \throws Invalid_input_error if even zero residuals exceed the target.
-inline Quantized_residuals encode_residuals_at_rate(const Prediction_errors& errors, const Side_information& side,
+/// With a basis, `errors.residual` is freed once read (Residual_trials::release_residual()).
+inline Quantized_residuals encode_residuals_at_rate(Prediction_errors& errors, const Side_information& side,
                                                     const Stream_header& header, const Encoder_settings& settings)
 {
   const std::size_t V = side.model.V, F = side.model.F;
@@ -230,6 +240,16 @@ inline Quantized_residuals encode_residuals_at_rate(const Prediction_errors& err
     return bits;
   };
 
+  // The Lagrangian allocation of stage 1, unless the caller gave the steps: read from the
+  // residuals before they are freed (the basis's trajectories hold them)
+  const double min_step = errors.max_abs * std::ldexp(1.0, -29); // keeps every quantized value in 32 bits
+  const bool steps_given = settings.initial_steps[0] > 0 && settings.initial_steps[1] > 0 && settings.initial_steps[2] > 0;
+  std::unique_ptr<Lagrangian_allocation> allocation;
+  if(!steps_given && errors.max_abs > 0)
+    allocation.reset(new Lagrangian_allocation(errors.residual.data(), trials.number_of_values() / 3, min_step,
+                                               settings.rounding));
+  trials.release_residual();
+
   // Minimum rate: every residual quantized to zero.
   const double zero_step = errors.max_abs > 0 ? 4 * errors.max_abs : 1.0; // 1.0: no residual, any step codes zeros
   base = {{zero_step, zero_step, zero_step}};
@@ -243,12 +263,11 @@ inline Quantized_residuals encode_residuals_at_rate(const Prediction_errors& err
                                 "residuals); raise the target or lower the number of clusters or the quantization bits");
   if(errors.max_abs > 0 && minimum_bits < lo_ok) {
     const double budget = aim - minimum_bits;
-    const double min_step = errors.max_abs * std::ldexp(1.0, -29); // keeps every quantized value in 32 bits
-    if(settings.initial_steps[0] > 0 && settings.initial_steps[1] > 0 && settings.initial_steps[2] > 0)
+    if(steps_given)
       base = {{(std::max)(min_step, settings.initial_steps[0]), (std::max)(min_step, settings.initial_steps[1]),
                (std::max)(min_step, settings.initial_steps[2])}};
     else
-      base = lagrangian_steps(errors.residual.data(), trials.number_of_values() / 3, budget, min_step, settings.rounding);
+      base = allocation_steps(*allocation, budget, false, min_step);
     const double min_base = (std::min)({base[0], base[1], base[2]});
     const double x_min = std::log2(min_step / min_base);
     const double x_max = std::log2(zero_step / min_base);

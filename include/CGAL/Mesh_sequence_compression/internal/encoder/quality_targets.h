@@ -169,7 +169,7 @@ inline bool quantize_within_bound(const double* x, const double* p, double q, do
 /// The residuals of frames 1..F-1 of `seq` (in the coding axes) within `bound` of every vertex.
 /// Returns false (and no residuals) when the bound cannot be kept with 32-bit values: the
 /// caller then codes the sequence losslessly.
-inline bool encode_residuals_within_bound(const Mesh_sequence& seq, const Prediction_errors& errors,
+inline bool encode_residuals_within_bound(const Mesh_sequence& seq, Prediction_errors& errors,
                                           const Side_information& side, const Stream_header& header,
                                           const Encoder_settings& settings, double bound, Quantized_residuals& result)
 {
@@ -178,6 +178,7 @@ inline bool encode_residuals_within_bound(const Mesh_sequence& seq, const Predic
   // the decoder refuses an escape beyond 2^30: keep every value far below
   if(!(q > 0) || errors.max_abs / q > std::ldexp(1.0, 28)) return false;
   Residual_trials trials(errors, side, header, settings);
+  trials.release_residual(); // the values are quantized from the input and the prediction
   Quantized_residuals& out = trials.result();
   std::vector<double> prediction(3 * V);
   // The stream's size in bits with the basis coefficients' step `factor` q (infinite if the
@@ -299,7 +300,8 @@ double search_increasing(const G& g, double t_min, double t_max, double g_lo, do
 /// below what the search finds (the caller's correction when the exact KG error comes out above
 /// the target).
 /// \throws Invalid_input_error if frame 0 alone exceeds the window.
-inline Quantized_residuals encode_residuals_for_distortion(const Prediction_errors& errors, const Side_information& side,
+/// With a basis, `errors.residual` is freed once read (Residual_trials::release_residual()).
+inline Quantized_residuals encode_residuals_for_distortion(Prediction_errors& errors, const Side_information& side,
                                                            const Stream_header& header, const Encoder_settings& settings,
                                                            double max_error, double frame0_error, double shrink = 0)
 {
@@ -361,6 +363,10 @@ inline Quantized_residuals encode_residuals_for_distortion(const Prediction_erro
     size_at(Point{base, 0, 0});
     return std::move(out);
   }
+  // the Lagrangian allocation of both shapes below, read before the residuals are freed
+  const std::size_t count = trials.number_of_values() / 3;
+  const Lagrangian_allocation allocation(errors.residual.data(), count, min_step, settings.rounding);
+  trials.release_residual();
   // The minimum rate (every residual zero, no basis), as the rate control measures it.
   fitted = std::numeric_limits<double>::infinity();
   trials.fit_basis(std::numeric_limits<double>::infinity(), true);
@@ -371,12 +377,9 @@ inline Quantized_residuals encode_residuals_for_distortion(const Prediction_erro
   // squared error, and the rate control's allocation for the size that one gave (the first
   // estimates the error without the basis, which removes most of it, so its multiplier may be
   // far from the rate control's).
-  const std::size_t count = trials.number_of_values() / 3;
-  const Point first = find_point(
-    lagrangian_steps_for_distortion(errors.residual.data(), count, aim - frame0_error, min_step, settings.rounding));
+  const Point first = find_point(allocation_steps(allocation, aim - frame0_error, true, min_step));
   const double first_bits = size_at(first);
-  const Point second = find_point(
-    lagrangian_steps(errors.residual.data(), count, (std::max)(0.0, first_bits - minimum_bits), min_step, settings.rounding));
+  const Point second = find_point(allocation_steps(allocation, (std::max)(0.0, first_bits - minimum_bits), false, min_step));
   const double second_bits = size_at(second);
   if(first_bits < second_bits) size_at(first);
   out.minimum_bpvf = minimum_bits / (double(side.model.V) * double(side.model.F));

@@ -139,14 +139,21 @@ private:
   double rms_all_ = 0;
 };
 
+/// The steps of an allocation for `budget` (bits, or squared error if `distortion_budget`);
+/// when every residual is zero, any positive step: `min_step` (or the smallest double).
+inline std::array<double, 3> allocation_steps(const Lagrangian_allocation& allocation, double budget,
+                                              bool distortion_budget, double min_step)
+{
+  if(!allocation.any()) return {{(std::max)(min_step, 1e-300), (std::max)(min_step, 1e-300), (std::max)(min_step, 1e-300)}};
+  return allocation.steps_for_budget(budget, distortion_budget);
+}
+
 /// Stage 1: steps of the three subbands (interleaved x y z in `residuals`, `count` values
 /// each) for a residual budget of `budget_bits`, by bisection on the Lagrange multiplier.
 inline std::array<double, 3> lagrangian_steps(const double* residuals, std::size_t count, double budget_bits,
                                               double min_step, double rounding)
 {
-  const Lagrangian_allocation allocation(residuals, count, min_step, rounding);
-  if(!allocation.any()) return {{(std::max)(min_step, 1e-300), (std::max)(min_step, 1e-300), (std::max)(min_step, 1e-300)}};
-  return allocation.steps_for_budget(budget_bits, false);
+  return allocation_steps(Lagrangian_allocation(residuals, count, min_step, rounding), budget_bits, false, min_step);
 }
 
 /// The steps of stage 1 for a squared-error budget of `budget` instead (the KG target): the
@@ -154,9 +161,7 @@ inline std::array<double, 3> lagrangian_steps(const double* residuals, std::size
 inline std::array<double, 3> lagrangian_steps_for_distortion(const double* residuals, std::size_t count, double budget,
                                                              double min_step, double rounding)
 {
-  const Lagrangian_allocation allocation(residuals, count, min_step, rounding);
-  if(!allocation.any()) return {{(std::max)(min_step, 1e-300), (std::max)(min_step, 1e-300), (std::max)(min_step, 1e-300)}};
-  return allocation.steps_for_budget(budget, true);
+  return allocation_steps(Lagrangian_allocation(residuals, count, min_step, rounding), budget, true, min_step);
 }
 
 /// Stage 2: finds x = log2(scale) in [x_min, x_max] such that `size(x)` (total bits,

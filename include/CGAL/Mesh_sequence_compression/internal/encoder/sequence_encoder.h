@@ -152,7 +152,7 @@ inline Encoded_sequence encode_sequence_at_precision(const Mesh_sequence& seq, c
       stats.rate_control_iterations = 0;
     } else {
       settings.report("prediction", 0);
-      const Prediction_errors errors = prediction_errors(seq, side);
+      Prediction_errors errors = prediction_errors(seq, side); // its residuals freed once fitted
       clock.lap("prediction");
       Quantized_residuals q;
       if(target == Encoding_target_kind::rate) {
