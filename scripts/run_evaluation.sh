@@ -78,6 +78,7 @@ for s in cow chicken_crossing dance horse_gallop samba; do "$bin/benchmark_scali
 for f in 25 50 100 200; do
   "$bin/benchmark_scaling" --data "$data" --sequence dance --frames "$f" | sed 's/^dance,/dance_frames,/' | tee -a "$scaling"
 done
+"$bin/benchmark_scaling" --exponents "$scaling" | tee "$results/scaling_exponents.csv"
 
 if [ -x "$bin/benchmark_max_error" ]; then
   echo "== rate at a guaranteed maximum vertex error, against ZFP (benchmark_max_error)"

@@ -7,6 +7,7 @@
 //   benchmark_scaling --header
 //   benchmark_scaling [--data DIR] [--bpvf B] [--clusters K] --sequence NAME [--frames F]
 //   benchmark_scaling [--bpvf B] [--clusters K] --sample LEVEL [--frames F]
+//   benchmark_scaling --exponents scaling.csv
 //
 // One measurement point per run, printed as one CSV line (--header prints the column names),
 // so that the memory peak (VmHWM of /proc/self/status, the process's resident high-water mark,
@@ -20,6 +21,10 @@
 // touch of 24 V F bytes of fresh memory); meshopt_* columns = meshoptimizer's delta coder at 12 bits per axis
 // on the same frames (its vertex decoder alone, then its whole decode with dequantization),
 // empty when meshoptimizer is not available (MSC_HAVE_MESHOPTIMIZER undefined).
+// --exponents reads such lines (with their header) and prints, as CSV, the growth exponent of
+// the encode, segmentation, rate-control and decode times and of the memory peak: the
+// least-squares slope of log(figure) against log(V) over the sample rows from 10,000 vertices
+// (one frame count), and against log(F) over the dance_frames rows.
 
 #include "sample_sequence.h"
 #include "baselines/meshopt_codec.h"
@@ -40,6 +45,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -87,6 +94,101 @@ void print_header()
               "meshopt_full_decode_seconds,meshopt_full_mvf_per_s,peak_mib,decode_all_seconds\n");
 }
 
+// --exponents: the growth exponents of the CSV lines this program printed, one run per point.
+struct Csv_table
+{
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string> > rows;
+  std::size_t column(const std::string& name) const
+  {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    if(it == columns.end()) throw MSC::Invalid_input_error("benchmark_scaling: no column " + name + " in the CSV");
+    return std::size_t(it - columns.begin());
+  }
+};
+
+std::vector<std::string> split_csv_line(const std::string& line)
+{
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while(std::getline(ss, cell, ',')) out.push_back(cell);
+  if(!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+Csv_table read_csv_table(const std::string& file)
+{
+  std::ifstream in(file);
+  if(!in) throw MSC::IO_error("benchmark_scaling: cannot read " + file);
+  Csv_table t;
+  std::string line;
+  if(!std::getline(in, line)) throw MSC::IO_error("benchmark_scaling: " + file + " is empty");
+  t.columns = split_csv_line(line);
+  while(std::getline(in, line))
+    if(!line.empty()) t.rows.push_back(split_csv_line(line));
+  return t;
+}
+
+// The least-squares slope of log(y) against log(x): y grows as x^slope. NaN with fewer than
+// two points or a value that is not positive.
+double log_log_slope(const std::vector<double>& x, const std::vector<double>& y)
+{
+  if(x.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = double(x.size());
+  for(std::size_t i = 0; i < x.size(); ++i) {
+    if(!(x[i] > 0) || !(y[i] > 0)) return std::numeric_limits<double>::quiet_NaN();
+    const double u = std::log(x[i]), v = std::log(y[i]);
+    sx += u; sy += v; sxx += u * u; sxy += u * v;
+  }
+  const double d = n * sxx - sx * sx;
+  return d > 0 ? (n * sxy - sx * sy) / d : std::numeric_limits<double>::quiet_NaN();
+}
+
+// For the sample rows with V >= 10,000 (the range: exponents in V at one frame count)
+// and for the dance_frames rows (exponents in F), the exponent of each figure: the encode time,
+// its segmentation and rate control, the decode time, the memory peak.
+int print_exponents(const std::string& file)
+{
+  const Csv_table t = read_csv_table(file);
+  const std::size_t c_case = t.column("case"), c_v = t.column("V"), c_f = t.column("F");
+  const char* const figures[] = {"encode_seconds", "segmentation", "rate_control", "decode_seconds", "peak_mib"};
+  std::printf("figure,over,from,to,points,exponent\n");
+  for(int over_frames = 0; over_frames < 2; ++over_frames) {
+    // the rows of one series: the samples from 10,000 vertices at the frame count of the first
+    // of them, or Dance's first F frames
+    std::vector<std::size_t> rows;
+    std::string frames_of_series;
+    for(std::size_t r = 0; r < t.rows.size(); ++r) {
+      const std::vector<std::string>& row = t.rows[r];
+      if(row.size() != t.columns.size()) throw MSC::Invalid_input_error("benchmark_scaling: row " + std::to_string(r + 2)
+                                                                        + " of " + file + " has another number of cells");
+      const std::string& name = row[c_case];
+      if(over_frames) {
+        if(name == "dance_frames") rows.push_back(r);
+      } else if(name.compare(0, 6, "sample") == 0 && std::stod(row[c_v]) >= 10000) {
+        if(frames_of_series.empty()) frames_of_series = row[c_f];
+        if(row[c_f] == frames_of_series) rows.push_back(r);
+      }
+    }
+    const std::size_t c_x = over_frames ? c_f : c_v;
+    for(const char* figure : figures) {
+      const std::size_t c = t.column(figure);
+      std::vector<double> x, y;
+      for(std::size_t r : rows) {
+        if(t.rows[r][c].empty()) continue; // not measured at that point
+        x.push_back(std::stod(t.rows[r][c_x]));
+        y.push_back(std::stod(t.rows[r][c]));
+      }
+      if(x.size() < 2) continue;
+      std::printf("%s,%s,%g,%g,%zu,%.3f\n", figure, over_frames ? "F" : "V", *std::min_element(x.begin(), x.end()),
+                  *std::max_element(x.begin(), x.end()), x.size(), log_log_slope(x, y));
+    }
+  }
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -101,6 +203,14 @@ int main(int argc, char** argv)
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--header") { print_header(); return 0; }
+    else if(a == "--exponents" && i + 1 < argc) {
+      try {
+        return print_exponents(argv[i + 1]);
+      } catch(const std::exception& e) {
+        std::cerr << e.what() << std::endl;
+        return 1;
+      }
+    }
     else if(a == "--data" && i + 1 < argc) data = argv[++i];
     else if(a == "--sequence" && i + 1 < argc) sequence = argv[++i];
     else if(a == "--sample" && i + 1 < argc) sample_level = std::atoi(argv[++i]);

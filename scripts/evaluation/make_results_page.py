@@ -143,6 +143,18 @@ def read_scaling(results):
     return v_rows, f_rows
 
 
+def read_scaling_exponents(results):
+    """scaling_exponents.csv (benchmark_scaling --exponents scaling.csv), or [] when absent."""
+    path = os.path.join(results, "scaling_exponents.csv")
+    if not os.path.exists(path):
+        return []
+    return list(csv.DictReader(open(path)))
+
+
+EXPONENT_NAMES = {"encode_seconds": "encode time", "segmentation": "segmentation time",
+                  "rate_control": "rate-control time", "decode_seconds": "decode time", "peak_mib": "memory peak"}
+
+
 # What every method's rate includes (the same connectivity for all, see rd_benchmark.cpp).
 # columns: connectivity, vertex order, triangle order, frame 0, side information, description
 METHOD_NOTES = {
@@ -291,7 +303,7 @@ def max_error_section(rows, note):
     return out
 
 
-def page(args, rd_rows, methods, bd, seg, rmse, v_rows, f_rows, published):
+def page(args, rd_rows, methods, bd, seg, rmse, v_rows, f_rows, published, exponents=()):
     L = []
     w = L.append
     w("/*!")
@@ -600,11 +612,20 @@ def page(args, rd_rows, methods, bd, seg, rmse, v_rows, f_rows, published):
               fmt(100 * big["rate_control"] / big["encode_seconds"], 2), fmt(big["decode_mvf_per_s"]),
               fmt(big["meshopt_mvf_per_s"]), fmt(big["meshopt_full_mvf_per_s"])))
         w("")
-        w("The segmentation grows faster than linearly in V (its eigenpairs and refinement) and, through")
-        w("the motion-aware refinement, with F; the other stages are about linear in V F. The meshoptimizer")
-        w("full-decode figures vary by an order of magnitude between similar cases (we did not investigate")
-        w("why; allocation of the output on a shared machine is a likely cause); its vertex-decoder figures")
-        w("are the stable comparison.")
+        if exponents:
+            w("Growth exponents (`benchmark_scaling --exponents scaling.csv`: the least-squares slope of the")
+            w("logarithm of each figure against that of V, over the sample rows from 10,000 vertices at one")
+            w("frame count, or of F, over Dance's first F frames; 1 is linear):")
+            w("")
+            w("| figure | against | from | to | points | exponent |")
+            w("|---|---|---|---|---|---|")
+            for e in exponents:
+                w("| %s | %s | %s | %s | %s | %s |" % (EXPONENT_NAMES.get(e["figure"], e["figure"]), e["over"],
+                                                    e["from"], e["to"], e["points"], e["exponent"]))
+            w("")
+        w("The meshoptimizer full-decode figures vary by an order of magnitude between similar cases (we")
+        w("did not investigate why; allocation of the output on a shared machine is a likely cause); its")
+        w("vertex-decoder figures are the stable comparison.")
     w("")
     w("\\section msc_results_regen Regenerating")
     w("")
@@ -636,7 +657,8 @@ def main():
     rmse = read_rmse(args.results)
     v_rows, f_rows = read_scaling(args.results)
     with open(args.page, "w") as out:
-        out.write(page(args, rd_rows, methods, bd, seg, rmse, v_rows, f_rows, published))
+        out.write(page(args, rd_rows, methods, bd, seg, rmse, v_rows, f_rows, published,
+                       read_scaling_exponents(args.results)))
     print("wrote", args.page)
 
 

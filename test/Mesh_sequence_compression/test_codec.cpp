@@ -15,6 +15,7 @@
 #include <CGAL/Mesh_sequence_encoder.h>
 #include <CGAL/Mesh_sequence_compression/IO/mesh_sequence_io.h>
 #include <CGAL/Mesh_sequence_compression/internal/encoder/precision_by_rate.h>
+#include <CGAL/Mesh_sequence_compression/internal/encoder/quality_targets.h>
 #include <CGAL/Mesh_sequence_compression/internal/support/byte_io.h>
 #include <CGAL/Mesh_sequence_compression/metrics.h>
 
@@ -40,6 +41,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <random>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -252,6 +254,60 @@ void check_codec_invariance(const std::string& name, const MSC::Mesh_sequence& s
 }
 
 } // namespace
+
+MSC_TEST_CASE("the encoder's frame-by-frame error sums are the metrics' whole-sequence values, bit for bit")
+{
+  // Decoded_errors stands for kg_error(), rmse(), the squared distance and the float32-rounded
+  // maximum error of a reconstruction it never holds: the same doubles, not close ones.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for(int trial = 0; trial < 3; ++trial) {
+    const std::size_t V = 37 + 11 * std::size_t(trial), F = 5 + std::size_t(trial);
+    MSC::Mesh_sequence input(V, {}), decoded(V, {});
+    std::vector<double> a(3 * V), b(3 * V);
+    for(std::size_t f = 0; f < F; ++f) {
+      for(std::size_t i = 0; i < 3 * V; ++i) {
+        a[i] = 1e3 * double(trial) + u(rng);
+        // errors of all sizes, some at the float32 rounding of the value itself
+        b[i] = a[i] + u(rng) * std::ldexp(1.0, -int(i % 40));
+      }
+      input.append_frame(static_cast<const double*>(a.data()));
+      decoded.append_frame(static_cast<const double*>(b.data()));
+    }
+    MSC::internal::Decoded_errors e(input);
+    for(std::size_t f = 0; f < F; ++f) e.add_frame(f, decoded.frame(f));
+    double squared = 0, largest = 0;
+    for(std::size_t i = 0; i < input.coordinates().size(); ++i)
+      squared += (decoded.coordinates()[i] - input.coordinates()[i]) * (decoded.coordinates()[i] - input.coordinates()[i]);
+    for(std::size_t i = 0; i < input.coordinates().size(); i += 3) {
+      double d = 0, r = 0;
+      for(std::size_t k = 0; k < 3; ++k) {
+        const double x = input.coordinates()[i + k], y = decoded.coordinates()[i + k];
+        d += (x - y) * (x - y);
+        r += (x - double(float(y))) * (x - double(float(y)));
+      }
+      largest = (std::max)(largest, (std::max)(d, r));
+    }
+    MSC_CHECK(e.squared_error() == squared);
+    MSC_CHECK(e.kg_error() == MSC::kg_error(input, decoded));
+    MSC_CHECK(e.rmse() == MSC::rmse(input, decoded));
+    MSC_CHECK(e.max_vertex_error() == std::sqrt(largest));
+    MSC_CHECK(e.max_vertex_error() >= MSC::max_vertex_error(input, decoded));
+    MSC_CHECK(e.within_float32());
+  }
+  // every frame a single point: the KG error is undefined, reported as 0 (the metric refuses)
+  MSC::Mesh_sequence still(3, {}), moved(3, {});
+  const double p[9] = {1, 2, 3, 1, 2, 3, 1, 2, 3}, q[9] = {1, 2, 3.5, 1, 2, 3, 1e39, 2, 3};
+  still.append_frame(p);
+  moved.append_frame(q);
+  MSC::internal::Decoded_errors e(still);
+  e.add_frame(0, moved.frame(0));
+  MSC_CHECK(e.kg_error() == 0);
+  MSC_CHECK(!e.within_float32()); // 1e39 is past FLT_MAX
+  bool refused = false;
+  try { MSC::kg_error(still, moved); } catch(const MSC::Invalid_input_error&) { refused = true; }
+  MSC_CHECK(refused);
+}
 
 MSC_TEST_CASE("round trip on the sample: sizes, rate, and the encoder's error figure is the decoder's")
 {

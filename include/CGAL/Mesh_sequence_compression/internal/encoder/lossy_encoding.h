@@ -28,7 +28,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -244,10 +244,9 @@ inline Quantized_residuals encode_residuals_at_rate(Prediction_errors& errors, c
   // residuals before they are freed (the basis's trajectories hold them)
   const double min_step = errors.max_abs * std::ldexp(1.0, -29); // keeps every quantized value in 32 bits
   const bool steps_given = settings.initial_steps[0] > 0 && settings.initial_steps[1] > 0 && settings.initial_steps[2] > 0;
-  std::unique_ptr<Lagrangian_allocation> allocation;
+  std::optional<Lagrangian_allocation> allocation;
   if(!steps_given && errors.max_abs > 0)
-    allocation.reset(new Lagrangian_allocation(errors.residual.data(), trials.number_of_values() / 3, min_step,
-                                               settings.rounding));
+    allocation.emplace(errors.residual.data(), trials.number_of_values() / 3, min_step, settings.rounding);
   trials.release_residual();
 
   // Minimum rate: every residual quantized to zero.

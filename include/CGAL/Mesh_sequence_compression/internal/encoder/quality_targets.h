@@ -52,9 +52,10 @@ class Decoded_errors
 public:
   explicit Decoded_errors(const Mesh_sequence& input) : input_(input) {}
 
+  /// Frame `f` of the reconstruction; frames come in order, 0 first.
   void add_frame(std::size_t f, const double* decoded)
   {
-    CGAL_precondition(f < input_.number_of_frames());
+    CGAL_precondition(f == frames_ && f < input_.number_of_frames());
     const std::size_t V = input_.number_of_vertices();
     const double* a = input_.frame(f);
     double c[3] = {0, 0, 0};
@@ -68,8 +69,7 @@ public:
         const double x = decoded[3 * v + k];
         const double e = a[3 * v + k] - x, r = a[3 * v + k] - double(static_cast<float>(x));
         const double spread = a[3 * v + k] - c[k];
-        squared_ += e * e;
-        kg_numerator_ += e * e;
+        squared_ += e * e; // also the KG error's numerator, summed in the same order
         kg_denominator_ += spread * spread;
         frame_squared += e * e;
         d += e * e;
@@ -90,7 +90,7 @@ public:
   double max_vertex_error() const { return std::sqrt(max_squared_); }
   /// Mesh_sequence_compression::kg_error(), in percent; 0 when every frame of the input is a
   /// single point (the error is undefined, and the input never moves away from its centroids)
-  double kg_error() const { return kg_denominator_ > 0 ? 100.0 * std::sqrt(kg_numerator_ / kg_denominator_) : 0.0; }
+  double kg_error() const { return kg_denominator_ > 0 ? 100.0 * std::sqrt(squared_ / kg_denominator_) : 0.0; }
   /// Mesh_sequence_compression::rmse()
   double rmse() const { return std::sqrt(rmse_squares_ / double(frames_)); }
   /// whether every decoded coordinate is a finite float32 value
@@ -98,7 +98,7 @@ public:
 
 private:
   const Mesh_sequence& input_;
-  double squared_ = 0, kg_numerator_ = 0, kg_denominator_ = 0, rmse_squares_ = 0, max_squared_ = 0;
+  double squared_ = 0, kg_denominator_ = 0, rmse_squares_ = 0, max_squared_ = 0;
   std::size_t frames_ = 0;
   bool within_float32_ = true;
 };
