@@ -165,27 +165,23 @@ public:
   {
     for(int a = 0; a < 3; ++a) out_.steps[a] = steps[a];
     const double inv[3] = {1 / steps[0], 1 / steps[1], 1 / steps[2]};
+    const double rounding = settings_.rounding;
     double d = 0;
-    auto quantize_one = [&](std::size_t j, int a, double r) {
-      const std::int32_t n = quantize_residual(r, inv[a], settings_.rounding);
-      out_.values[j] = n;
-      const double e = r - double(n) * steps[a];
-      d += e * e;
-    };
     if(components_.empty()) {
       const double* r = errors_.residual.data();
       for(std::size_t j = 0; j < n_; j += 3)
-        for(int a = 0; a < 3; ++a) quantize_one(j + a, a, r[j + a]);
+        for(int a = 0; a < 3; ++a) d += quantize_value(r[j + a], inv[a], steps[a], rounding, out_.values[j + a]);
       return d;
     }
     for(std::size_t g = 0; g < components_.size(); ++g) { // groups: consecutive frames, in order
-      const Eigen::MatrixXd& m = left_[g];
       const std::size_t first = components_[g].first, n = components_[g].frames;
-      for(std::size_t t = 0; t < n; ++t)
+      const double* m = left_[g].data(); // column-major V x 3n: entry (v, a n + t) at (a n + t) V + v
+      for(std::size_t t = 0; t < n; ++t) {
+        const double* column[3] = {m + t * V_, m + (n + t) * V_, m + (2 * n + t) * V_};
+        std::int32_t* level = out_.values.data() + 3 * V_ * (first + t);
         for(std::size_t v = 0; v < V_; ++v)
-          for(int a = 0; a < 3; ++a)
-            quantize_one(3 * V_ * (first + t) + 3 * v + std::size_t(a), a,
-                         m(Eigen::Index(v), Eigen::Index(std::size_t(a) * n + t)));
+          for(int a = 0; a < 3; ++a) d += quantize_value(column[a][v], inv[a], steps[a], rounding, level[3 * v + a]);
+      }
     }
     return d;
   }
@@ -202,6 +198,14 @@ public:
   Quantized_residuals& result() { return out_; }
 
 private:
+  // One value quantized: its level stored, its squared error returned.
+  static double quantize_value(double r, double inv, double step, double rounding, std::int32_t& level)
+  {
+    level = quantize_residual(r, inv, rounding);
+    const double e = r - double(level) * step;
+    return e * e;
+  }
+
   Prediction_errors& errors_;
   const Side_information& side_;
   const Stream_header& header_;
