@@ -274,7 +274,7 @@ MSC_TEST_CASE("the encoder's frame-by-frame error sums are the metrics' whole-se
       input.append_frame(static_cast<const double*>(a.data()));
       decoded.append_frame(static_cast<const double*>(b.data()));
     }
-    MSC::internal::Decoded_errors e(input);
+    MSC::internal::Decoded_errors e(input, MSC::internal::squared_spread(input));
     for(std::size_t f = 0; f < F; ++f) e.add_frame(f, decoded.frame(f));
     double squared = 0, largest = 0;
     for(std::size_t i = 0; i < input.coordinates().size(); ++i)
@@ -300,7 +300,7 @@ MSC_TEST_CASE("the encoder's frame-by-frame error sums are the metrics' whole-se
   const double p[9] = {1, 2, 3, 1, 2, 3, 1, 2, 3}, q[9] = {1, 2, 3.5, 1, 2, 3, 1e39, 2, 3};
   still.append_frame(p);
   moved.append_frame(q);
-  MSC::internal::Decoded_errors e(still);
+  MSC::internal::Decoded_errors e(still, MSC::internal::squared_spread(still));
   e.add_frame(0, moved.frame(0));
   MSC_CHECK(e.kg_error() == 0);
   MSC_CHECK(!e.within_float32()); // 1e39 is past FLT_MAX

@@ -46,11 +46,14 @@ namespace internal {
 /// a time in order (reconstruct_frames()), so that the encoder never holds the reconstructed
 /// sequence. Each sum runs in the order of the whole-sequence function it stands for
 /// (squared_distance() over all coordinates, Mesh_sequence_compression::kg_error(),
-/// Mesh_sequence_compression::rmse()), so the doubles are the same as theirs.
+/// Mesh_sequence_compression::rmse(); squared_spread() sums kg_error()'s denominator in its
+/// order), so the doubles are the same as theirs.
 class Decoded_errors
 {
 public:
-  explicit Decoded_errors(const Mesh_sequence& input) : input_(input) {}
+  /// `spread` is squared_spread(input), the KG error's denominator (of the input alone, so
+  /// computed once by the caller, not on every reconstruction).
+  Decoded_errors(const Mesh_sequence& input, double spread) : input_(input), spread_(spread) {}
 
   /// Frame `f` of the reconstruction; frames come in order, 0 first.
   void add_frame(std::size_t f, const double* decoded)
@@ -58,19 +61,13 @@ public:
     CGAL_precondition(f == frames_ && f < input_.number_of_frames());
     const std::size_t V = input_.number_of_vertices();
     const double* a = input_.frame(f);
-    double c[3] = {0, 0, 0};
-    for(std::size_t v = 0; v < V; ++v)
-      for(int k = 0; k < 3; ++k) c[k] += a[3 * v + k];
-    for(int k = 0; k < 3; ++k) c[k] /= double(V);
     double frame_squared = 0;
     for(std::size_t v = 0; v < V; ++v) {
       double d = 0, g = 0;
       for(int k = 0; k < 3; ++k) {
         const double x = decoded[3 * v + k];
         const double e = a[3 * v + k] - x, r = a[3 * v + k] - double(static_cast<float>(x));
-        const double spread = a[3 * v + k] - c[k];
         squared_ += e * e; // also the KG error's numerator, summed in the same order
-        kg_denominator_ += spread * spread;
         frame_squared += e * e;
         d += e * e;
         g += r * r;
@@ -90,7 +87,7 @@ public:
   double max_vertex_error() const { return std::sqrt(max_squared_); }
   /// Mesh_sequence_compression::kg_error(), in percent; 0 when every frame of the input is a
   /// single point (the error is undefined, and the input never moves away from its centroids)
-  double kg_error() const { return kg_denominator_ > 0 ? 100.0 * std::sqrt(squared_ / kg_denominator_) : 0.0; }
+  double kg_error() const { return spread_ > 0 ? 100.0 * std::sqrt(squared_ / spread_) : 0.0; }
   /// Mesh_sequence_compression::rmse()
   double rmse() const { return std::sqrt(rmse_squares_ / double(frames_)); }
   /// whether every decoded coordinate is a finite float32 value
@@ -98,7 +95,8 @@ public:
 
 private:
   const Mesh_sequence& input_;
-  double squared_ = 0, kg_denominator_ = 0, rmse_squares_ = 0, max_squared_ = 0;
+  const double spread_;
+  double squared_ = 0, rmse_squares_ = 0, max_squared_ = 0;
   std::size_t frames_ = 0;
   bool within_float32_ = true;
 };

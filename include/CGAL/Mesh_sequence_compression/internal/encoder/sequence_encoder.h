@@ -116,8 +116,9 @@ inline Encoded_sequence encode_sequence_at_precision(const Mesh_sequence& seq, c
     bound -= rounding_allowance(magnitude);
   }
 
-  // the KG error's denominator, of the input (the coding axes are a rotation of it)
-  const double spread = target == Encoding_target_kind::kg_error ? squared_spread(input) : 0;
+  // the KG error's denominator, of the input (the coding axes are a rotation of it): for the KG
+  // target and for the reported KG error of every lossy stream
+  const double spread = settings.lossless ? 0 : squared_spread(input);
   if(target == Encoding_target_kind::kg_error && !(spread > 0))
     throw Invalid_input_error("Mesh_sequence_encoder: a KG error target needs a sequence whose frames are not "
                               "single points (the KG error is undefined)");
@@ -176,7 +177,7 @@ inline Encoded_sequence encode_sequence_at_precision(const Mesh_sequence& seq, c
       stats.rate_control_iterations = q.iterations;
       stats.minimum_bpvf = q.minimum_bpvf;
       for(int a = 0; a < 3; ++a) stats.residual_steps[a] = q.steps[a];
-      Decoded_errors measured(input);
+      Decoded_errors measured(input, spread);
       reconstruct_frames(seq, side, q, axes,
                          [&measured](std::size_t f, const double* xyz) { measured.add_frame(f, xyz); });
       // near +-FLT_MAX the coding errors can carry decoded positions past the largest float:
